@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.25)
+project(dustsim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+option(DUSTSIM_WERROR "Treat compiler warnings as errors" OFF)
+option(DUSTSIM_BUILD_TESTS "Build the test suite" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(OpenMP REQUIRED)
+
+# Warnings for every target of the project.
+add_library(dustsim_warnings INTERFACE)
+target_compile_options(dustsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion)
+if(DUSTSIM_WERROR)
+  target_compile_options(dustsim_warnings INTERFACE -Werror)
+endif()
+
+# Code version recorded in every result file.
+execute_process(COMMAND git describe --always --dirty --tags
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE DUSTSIM_GIT_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT DUSTSIM_GIT_VERSION)
+  set(DUSTSIM_GIT_VERSION "unknown")
+endif()
+configure_file(src/core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/dustsim/version.hpp @ONLY)
+
+add_subdirectory(src)
+add_subdirectory(app)
+add_subdirectory(bench)
+
+if(DUSTSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

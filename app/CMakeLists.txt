@@ -1,0 +1,8 @@
+add_executable(dustsim
+  main.cpp
+  common.cpp
+  cmd_material.cpp
+  cmd_pair.cpp
+  cmd_vfrag.cpp
+)
+target_link_libraries(dustsim PRIVATE dustsim_core CLI11::CLI11 dustsim_warnings)

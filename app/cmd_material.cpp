@@ -1,0 +1,61 @@
+// `dustsim material`: the material, the model settings and every derived constant.
+#include <fmt/format.h>
+
+#include "common.hpp"
+#include "io/json_report.hpp"
+
+namespace dustsim::cli {
+
+namespace {
+
+void print_table(const Config& c) {
+  const DerivedConstants d = derive(c.material);
+  const Material& m = c.material;
+  fmt::print("material {}\n", m.name);
+  fmt::print("  grain radius R_g           {:.4g} m\n", m.grain_radius);
+  fmt::print("  density rho                {:.4g} kg/m^3\n", m.density);
+  fmt::print("  Young's modulus Y          {:.4g} Pa\n", m.youngs_modulus);
+  fmt::print("  Poisson's ratio nu         {:.4g}\n", m.poisson_ratio);
+  fmt::print("  surface energy gamma       {:.4g} J/m^2\n", m.surface_energy);
+  fmt::print("  damping time A             {:.4g} s\n", m.damping_time);
+  fmt::print("  rolling yield distance xi  {:.4g} m\n", m.rolling_yield_distance);
+  fmt::print("derived\n");
+  fmt::print("  grain mass m               {:.4g} kg\n", d.grain_mass);
+  fmt::print("  moment of inertia I        {:.4g} kg m^2\n", d.moment_of_inertia);
+  fmt::print("  reduced radius R_red       {:.4g} m\n", d.reduced_radius);
+  fmt::print("  reduced modulus M          {:.4g} Pa   (Y / (2 (1 - nu^2)))\n", d.reduced_modulus);
+  fmt::print("  shear modulus G            {:.4g} Pa\n", d.shear_modulus);
+  fmt::print("  adhesion force f_adh       {:.4g} N\n", d.adhesion_force);
+  fmt::print("  equilibrium overlap        {:.4g} m\n", d.equilibrium_overlap);
+  fmt::print("  rolling torque cap D_r     {:.4g} N m\n", d.rolling_torque_cap);
+  fmt::print("  rolling energy E_roll      {:.4g} J\n", d.rolling_energy);
+  fmt::print("  v_plast (J = 6, 9 GPa)     {:.4g}, {:.4g} m/s\n", d.v_plast[0], d.v_plast[1]);
+  fmt::print("  Hertz contact time, 1 m/s  {:.4g} s = {:.1f} steps\n", d.hertz_contact_time_1ms,
+             d.hertz_contact_time_1ms / c.model.time_step);
+  fmt::print("  oscillation period         {:.4g} s = {:.1f} steps\n", d.oscillation_period,
+             d.oscillation_period / c.model.time_step);
+  fmt::print("  sound speed, n_c contacts  (1 - 2/n_c) x {:.4g} m/s\n", d.sound_speed_factor);
+  fmt::print("time step dt                 {:.4g} s\n", c.model.time_step);
+}
+
+}  // namespace
+
+void register_material(CLI::App& app) {
+  auto opts = std::make_shared<CommonOptions>();
+  CLI::App* cmd = app.add_subcommand("material", "Print a material's parameters and derived constants");
+  add_common_options(*cmd, *opts);
+  cmd->callback([opts] {
+    const Config c = load(*opts);
+    if (opts->json) {
+      nlohmann::json j = derived_json(c.material, c.model);
+      j["material"] = to_json(c.material);
+      j["model"] = to_json(c.model);
+      j["code"] = version_json();
+      print_json(j);
+    } else {
+      print_table(c);
+    }
+  });
+}
+
+}  // namespace dustsim::cli

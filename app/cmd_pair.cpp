@@ -1,0 +1,57 @@
+// `dustsim pair`: one binary collision of two grains.
+#include <fmt/format.h>
+
+#include "common.hpp"
+#include "experiments/two_grain.hpp"
+#include "io/json_report.hpp"
+
+namespace dustsim::cli {
+
+void register_pair(CLI::App& app) {
+  struct Options {
+    CommonOptions common;
+    PairCollisionSpec spec;
+    bool no_adhesion = false;
+  };
+  auto opts = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("pair", "Collide two grains and report restitution and contact time");
+  add_common_options(*cmd, opts->common);
+  cmd->add_option("--v", opts->spec.speed, "Relative approach speed [m/s]")->required();
+  cmd->add_option("--b", opts->spec.offset, "Offset between the lines of motion [m], in [0, 2 R_g)")
+      ->capture_default_str();
+  cmd->add_option("--t-max", opts->spec.max_time, "Longest contact before the pair counts as stuck [s]")
+      ->capture_default_str();
+  cmd->add_flag("--no-adhesion", opts->no_adhesion, "Switch the adhesion force off");
+  cmd->callback([opts] {
+    std::vector<std::string> extra;
+    if (opts->no_adhesion) extra.push_back("model.adhesion=false");
+    const Config c = load(opts->common, extra);
+    const PairCollisionResult r = run_pair_collision(c.material, c.model, opts->spec);
+    if (opts->common.json) {
+      nlohmann::json j = to_json(r);
+      j["speed"] = opts->spec.speed;
+      j["offset"] = opts->spec.offset;
+      j["material"] = to_json(c.material);
+      j["model"] = to_json(c.model);
+      j["code"] = version_json();
+      print_json(j);
+      return;
+    }
+    fmt::print("two {} grains at {:g} m/s, offset {:g} m, adhesion {}\n", c.material.name, opts->spec.speed,
+               opts->spec.offset, c.model.adhesion ? "on" : "off");
+    if (!r.touched) {
+      fmt::print("the grains never touched\n");
+      return;
+    }
+    if (r.stuck)
+      fmt::print("stuck: still in contact after {:.3g} s\n", r.contact_time);
+    else
+      fmt::print("restitution {:.4f} (normal speed in {:.4g} m/s, out {:.4g} m/s)\n", r.restitution,
+                 r.normal_speed_in, r.normal_speed_out);
+    fmt::print("contact time {:.4g} s ({:.1f} steps), max overlap {:.4g} m\n", r.contact_time,
+               r.contact_time / r.time_step, r.max_overlap);
+    fmt::print("kinetic energy in {:.4g} J, out {:.4g} J\n", r.kinetic_energy_in, r.kinetic_energy_out);
+  });
+}
+
+}  // namespace dustsim::cli

@@ -1,0 +1,25 @@
+#include "common.hpp"
+
+#include <iostream>
+
+namespace dustsim::cli {
+
+void add_common_options(CLI::App& cmd, CommonOptions& opts) {
+  cmd.add_option("--config", opts.config_file, "TOML configuration file (see examples/config.toml)");
+  cmd.add_option("--set", opts.overrides, "Override one configuration key, key=value (repeatable), "
+                                          "e.g. --set material.surface_energy=0.1");
+  cmd.add_option("--preset", opts.preset, "Material preset (silica)");
+  cmd.add_flag("--json", opts.json, "Print the result as JSON on stdout");
+}
+
+Config load(const CommonOptions& opts, std::vector<std::string> extra_overrides) {
+  std::vector<std::string> overrides;
+  if (opts.preset) overrides.push_back("material.preset=\"" + *opts.preset + "\"");
+  overrides.insert(overrides.end(), opts.overrides.begin(), opts.overrides.end());
+  overrides.insert(overrides.end(), extra_overrides.begin(), extra_overrides.end());
+  return load_config(opts.config_file, overrides);
+}
+
+void print_json(const nlohmann::json& result) { std::cout << result.dump(2) << "\n"; }
+
+}  // namespace dustsim::cli

@@ -1,0 +1,31 @@
+#pragma once
+// Options every subcommand shares: configuration sources and output form.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "io/config.hpp"
+
+namespace dustsim::cli {
+
+struct CommonOptions {
+  std::optional<std::string> config_file;
+  std::vector<std::string> overrides;
+  std::optional<std::string> preset;
+  bool json = false;
+};
+
+void add_common_options(CLI::App& cmd, CommonOptions& opts);
+// Loads the configuration the options describe (defaults <- file <- --preset <- --set).
+Config load(const CommonOptions& opts, std::vector<std::string> extra_overrides = {});
+// Prints `result` as indented JSON on stdout.
+void print_json(const nlohmann::json& result);
+
+void register_material(CLI::App& app);
+void register_pair(CLI::App& app);
+void register_vfrag(CLI::App& app);
+
+}  // namespace dustsim::cli

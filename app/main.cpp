@@ -1,0 +1,29 @@
+// dustsim: granular mechanics of colliding porous dust clusters.
+#include <fmt/format.h>
+
+#include <exception>
+
+#include "common.hpp"
+#include "core/error.hpp"
+#include "dustsim/version.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"dustsim: discrete-element simulation of collisions of porous clusters of dust grains"};
+  app.set_version_flag("--version", std::string(dustsim::kVersion) + " (" + dustsim::kGitVersion + ")");
+  app.require_subcommand(1);
+  dustsim::cli::register_material(app);
+  dustsim::cli::register_pair(app);
+  dustsim::cli::register_vfrag(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const dustsim::InputError& e) {
+    fmt::print(stderr, "dustsim: error: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "dustsim: failed: {}\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs every Debian package dustsim needs to build, test and plot.
+# Run as root (or with sudo) on a fresh Debian 12 machine; harmless when the
+# packages are already installed (apt-get skips them, and nothing is fetched
+# when dpkg already has them all).
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config   # compiler and build tools
+  libgtest-dev libbenchmark-dev                  # tests and micro-benchmarks
+  libtomlplusplus-dev                            # TOML config files
+  libcli11-dev                                   # command line
+  nlohmann-json3-dev                             # JSON results
+  libfmt-dev                                     # formatting (g++ 12 has no <format>)
+  libpng-dev                                     # PNG pictures
+  libomp-dev                                     # OpenMP runtime for clang builds
+  python3 python3-numpy python3-matplotlib       # plots (scripts/)
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+echo "setup: installing ${missing[*]}"
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

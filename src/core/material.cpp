@@ -1,0 +1,84 @@
+#include "core/material.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "core/error.hpp"
+#include "core/validate.hpp"
+
+namespace dustsim {
+
+using std::numbers::pi;
+
+void Material::validate() const {
+  require_positive("material.grain_radius", grain_radius, "m");
+  require_positive("material.density", density, "kg/m^3");
+  require_positive("material.youngs_modulus", youngs_modulus, "Pa");
+  require_in_half_open("material.poisson_ratio", poisson_ratio, 0.0, 0.5);
+  require_non_negative("material.surface_energy", surface_energy, "J/m^2");
+  require_non_negative("material.damping_time", damping_time, "s");
+  require_non_negative("material.rolling_yield_distance", rolling_yield_distance, "m");
+}
+
+void ModelSettings::validate() const {
+  require_positive("model.time_step", time_step, "s");
+  require_in_half_open("model.friction_regularization", friction_regularization, 0.0, 1.0);
+  if (friction_regularization <= 0.0)
+    throw InputError("model.friction_regularization", format_value(friction_regularization),
+                     "must be in (0, 1)");
+}
+
+std::array<const char*, 1> material_preset_names() { return {"silica"}; }
+
+Material material_preset(const std::string& name) {
+  if (name == "silica") return silica();
+  std::string valid;
+  for (const char* n : material_preset_names()) valid += (valid.empty() ? "" : ", ") + std::string(n);
+  throw InputError("material.preset", "\"" + name + "\"", "unknown preset; valid presets: " + valid);
+}
+
+double hertz_contact_time(const Material& mat, double relative_speed) {
+  const double m = 4.0 / 3.0 * pi * std::pow(mat.grain_radius, 3) * mat.density;
+  const double m_eff = m / 2.0;
+  const double r_red = mat.grain_radius / 2.0;
+  const double k = 4.0 / 3.0 * mat.reduced_modulus() * std::sqrt(r_red);
+  const double delta_max = std::pow(5.0 * m_eff * relative_speed * relative_speed / (4.0 * k), 0.4);
+  return 2.9432 * delta_max / relative_speed;
+}
+
+double sound_speed(const Material& mat, double contacts) {
+  return (1.0 - 2.0 / contacts) * derive(mat).sound_speed_factor;
+}
+
+DerivedConstants derive(const Material& mat) {
+  DerivedConstants d{};
+  const double r = mat.grain_radius;
+  d.grain_mass = 4.0 / 3.0 * pi * r * r * r * mat.density;
+  d.moment_of_inertia = 0.4 * d.grain_mass * r * r;
+  d.reduced_radius = r / 2.0;
+  d.reduced_modulus = mat.reduced_modulus();
+  d.shear_modulus = mat.shear_modulus();
+  d.adhesion_force = 4.0 * pi * d.reduced_radius * mat.surface_energy;
+  const double g = mat.surface_energy, mm = d.reduced_modulus;
+  d.equilibrium_overlap = std::cbrt(9.0 * pi * pi * g * g * d.reduced_radius / (mm * mm));
+  d.rolling_torque_cap = 2.0 * d.adhesion_force * mat.rolling_yield_distance;
+  const double a2_equ = d.equilibrium_overlap * d.reduced_radius;  // a^2 = delta R_red
+  d.sliding_force_cap_equ = 0.5 * d.shear_modulus * pi * a2_equ;
+  d.twisting_torque_cap_equ = d.shear_modulus * std::pow(a2_equ, 1.5) / (3.0 * pi);
+  d.rolling_energy = 6.0 * pi * pi * mat.rolling_yield_distance * g * d.reduced_radius;
+  d.yield_strengths = {6e9, 9e9};
+  for (int k = 0; k < 2; ++k) {
+    const double j = d.yield_strengths[k];
+    d.v_plast[k] = 3.19 * std::sqrt(32.0 * std::pow(j, 5) * std::pow(d.reduced_radius, 3) /
+                                    (std::pow(mm, 4) * d.grain_mass));
+  }
+  d.hertz_contact_time_1ms = hertz_contact_time(mat, 1.0);
+  // Small oscillations about delta_equ: stiffness d/d(delta) [4/3 M sqrt(R_red) delta^(3/2)]
+  // = 2 M sqrt(R_red delta_equ), effective mass m/2.
+  const double k_equ = 2.0 * mm * std::sqrt(d.reduced_radius * d.equilibrium_overlap);
+  d.oscillation_period = 2.0 * pi * std::sqrt(0.5 * d.grain_mass / k_equ);
+  d.sound_speed_factor = (2.0 * r - d.equilibrium_overlap) * std::sqrt(3.0 * g / (r * r * r * mat.density));
+  return d;
+}
+
+}  // namespace dustsim

@@ -1,0 +1,38 @@
+#include "core/validate.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+
+namespace dustsim {
+
+std::string format_value(double v) { return fmt::format("{:g}", v); }
+
+static void require_finite(const std::string& key, double v) {
+  if (!std::isfinite(v)) throw InputError(key, format_value(v), "must be a finite number");
+}
+
+void require_positive(const std::string& key, double v, const std::string& unit) {
+  require_finite(key, v);
+  if (!(v > 0.0)) throw InputError(key, format_value(v), "must be > 0 (" + unit + ")");
+}
+
+void require_non_negative(const std::string& key, double v, const std::string& unit) {
+  require_finite(key, v);
+  if (!(v >= 0.0)) throw InputError(key, format_value(v), "must be >= 0 (" + unit + ")");
+}
+
+void require_in_half_open(const std::string& key, double v, double lo, double hi) {
+  require_finite(key, v);
+  if (!(v >= lo && v < hi))
+    throw InputError(key, format_value(v), fmt::format("must be in [{:g}, {:g})", lo, hi));
+}
+
+void require_in_closed(const std::string& key, double v, double lo, double hi) {
+  require_finite(key, v);
+  if (!(v >= lo && v <= hi))
+    throw InputError(key, format_value(v), fmt::format("must be in [{:g}, {:g}]", lo, hi));
+}
+
+}  // namespace dustsim

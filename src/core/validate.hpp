@@ -1,0 +1,16 @@
+#pragma once
+// Range checks that throw InputError with the key, the value and what is allowed.
+#include <string>
+
+namespace dustsim {
+
+std::string format_value(double v);
+
+void require_positive(const std::string& key, double v, const std::string& unit);
+void require_non_negative(const std::string& key, double v, const std::string& unit);
+// lo <= v < hi
+void require_in_half_open(const std::string& key, double v, double lo, double hi);
+// lo <= v <= hi
+void require_in_closed(const std::string& key, double v, double lo, double hi);
+
+}  // namespace dustsim

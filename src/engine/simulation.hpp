@@ -1,0 +1,68 @@
+#pragma once
+// The step loop: neighbour list + contact forces + velocity Verlet.
+//
+// Velocity Verlet for translation and rotation (as LAMMPS's fix nve/sphere):
+//   v += dt/2 F/m,  w += dt/2 tau/I,  x += dt v      (first half kick and drift)
+//   F, tau from x(t+dt) and the half-step v, w       (forces depend on velocities)
+//   v += dt/2 F/m,  w += dt/2 tau/I                  (second half kick)
+// Spheres need no orientation for the physics, so none is integrated.
+#include <cstdint>
+
+#include "contact/contact_model.hpp"
+#include "engine/box.hpp"
+#include "engine/particles.hpp"
+#include "neighbor/verlet_list.hpp"
+
+namespace dustsim {
+
+struct Energies {
+  double translational = 0.0;  // sum 1/2 m v^2 [J]
+  double rotational = 0.0;     // sum 1/2 I w^2 [J]
+  double contact = 0.0;        // elastic + adhesive energy of all contacts [J]
+  double total() const { return translational + rotational + contact; }
+};
+
+struct SimulationSettings {
+  double time_step = 50e-12;  // dt [s]
+  double skin = 0.2e-6;       // Verlet skin [m]
+};
+
+class Simulation {
+ public:
+  Simulation(Particles particles, Box box, ContactModel model, SimulationSettings settings);
+
+  // Advances by `steps` time steps.
+  void run(std::uint64_t steps);
+  void step();
+
+  const Particles& particles() const { return particles_; }
+  // Mutable access for set-up; call refresh() after changing positions or velocities.
+  Particles& particles() { return particles_; }
+  // Rebuilds the neighbour list and recomputes forces for the current state.
+  void refresh();
+
+  const Box& box() const { return box_; }
+  const ContactModel& model() const { return model_; }
+  const VerletList& neighbors() const { return neighbors_; }
+  double time_step() const { return settings_.time_step; }
+  double time() const { return static_cast<double>(steps_) * settings_.time_step; }
+  std::uint64_t steps() const { return steps_; }
+  // Contacts (overlapping pairs) found by the last force evaluation.
+  std::size_t contact_count() const { return contacts_; }
+
+  Energies energies() const;
+
+ private:
+  void compute_forces();
+  void half_kick();
+
+  Particles particles_;
+  Box box_;
+  ContactModel model_;
+  SimulationSettings settings_;
+  VerletList neighbors_;
+  std::uint64_t steps_ = 0;
+  std::size_t contacts_ = 0;
+};
+
+}  // namespace dustsim

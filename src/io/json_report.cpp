@@ -1,0 +1,70 @@
+#include "io/json_report.hpp"
+
+#include "dustsim/version.hpp"
+
+namespace dustsim {
+
+nlohmann::json to_json(const Material& m) {
+  return {{"name", m.name},
+          {"grain_radius", m.grain_radius},
+          {"density", m.density},
+          {"youngs_modulus", m.youngs_modulus},
+          {"poisson_ratio", m.poisson_ratio},
+          {"surface_energy", m.surface_energy},
+          {"damping_time", m.damping_time},
+          {"rolling_yield_distance", m.rolling_yield_distance}};
+}
+
+nlohmann::json to_json(const ModelSettings& s) {
+  return {{"time_step", s.time_step},     {"friction_regularization", s.friction_regularization},
+          {"clip_repulsion", s.clip_repulsion}, {"adhesion", s.adhesion},
+          {"friction", s.friction},        {"damping", s.damping}};
+}
+
+nlohmann::json derived_json(const Material& m, const ModelSettings& s) {
+  const DerivedConstants d = derive(m);
+  return {{"grain_mass", d.grain_mass},
+          {"moment_of_inertia", d.moment_of_inertia},
+          {"reduced_radius", d.reduced_radius},
+          {"reduced_modulus", d.reduced_modulus},
+          {"shear_modulus", d.shear_modulus},
+          {"adhesion_force", d.adhesion_force},
+          {"equilibrium_overlap", d.equilibrium_overlap},
+          {"rolling_torque_cap", d.rolling_torque_cap},
+          {"sliding_force_cap_at_equilibrium", d.sliding_force_cap_equ},
+          {"twisting_torque_cap_at_equilibrium", d.twisting_torque_cap_equ},
+          {"rolling_energy", d.rolling_energy},
+          {"yield_strength", d.yield_strengths},
+          {"v_plast", d.v_plast},
+          {"sliding_regularization", s.friction_regularization * d.grain_mass / s.time_step},
+          {"rolling_regularization", s.friction_regularization * d.moment_of_inertia / s.time_step},
+          {"hertz_contact_time_1ms", d.hertz_contact_time_1ms},
+          {"oscillation_period", d.oscillation_period},
+          {"steps_per_oscillation", d.oscillation_period / s.time_step},
+          {"steps_per_contact_1ms", d.hertz_contact_time_1ms / s.time_step},
+          {"sound_speed_factor", d.sound_speed_factor}};
+}
+
+nlohmann::json to_json(const PairCollisionResult& r) {
+  return {{"touched", r.touched},
+          {"stuck", r.stuck},
+          {"restitution", r.restitution},
+          {"normal_speed_in", r.normal_speed_in},
+          {"normal_speed_out", r.normal_speed_out},
+          {"tangential_speed_out", r.tangential_speed_out},
+          {"contact_time", r.contact_time},
+          {"max_overlap", r.max_overlap},
+          {"kinetic_energy_in", r.kinetic_energy_in},
+          {"kinetic_energy_out", r.kinetic_energy_out},
+          {"spin_out", r.spin_out},
+          {"time_step", r.time_step}};
+}
+
+nlohmann::json to_json(const FragmentationVelocity& v) {
+  return {{"v_frag_relative", v.relative}, {"v_frag_per_grain", v.per_grain}, {"e_break", v.break_energy},
+          {"bracket", {v.low, v.high}},    {"runs", v.runs},                   {"definition", kFragmentationVelocityDefinition}};
+}
+
+nlohmann::json version_json() { return {{"version", kVersion}, {"git", kGitVersion}}; }
+
+}  // namespace dustsim

@@ -1,0 +1,124 @@
+#include "io/strict_table.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace dustsim {
+
+namespace {
+
+std::string describe(const toml::node& node) {
+  std::ostringstream s;
+  if (node.is_table()) return "(a table)";
+  if (node.is_array()) return "(an array)";
+  node.visit([&](auto&& v) { s << v; });
+  return s.str();
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+std::string nearest_key(const std::string& key, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_d = std::max<std::size_t>(3, key.size() / 3) + 1;
+  for (const auto& c : candidates) {
+    const std::size_t d = edit_distance(key, c);
+    if (d < best_d) {
+      best_d = d;
+      best = c;
+    }
+  }
+  return best;
+}
+
+StrictTable::StrictTable(const toml::table* table, std::string prefix) : table_(table), prefix_(std::move(prefix)) {}
+
+std::string StrictTable::full_key(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
+
+bool StrictTable::has(const std::string& key) const { return table_ && table_->contains(key); }
+
+const toml::node* StrictTable::lookup(const std::string& key) {
+  known_.insert(key);
+  return table_ ? table_->get(key) : nullptr;
+}
+
+void StrictTable::read(const std::string& key, double& out) {
+  const toml::node* n = lookup(key);
+  if (!n) return;
+  if (auto v = n->value<double>(); v && (n->is_floating_point() || n->is_integer())) {
+    out = *v;
+    return;
+  }
+  throw InputError(full_key(key), describe(*n), "must be a number");
+}
+
+void StrictTable::read(const std::string& key, bool& out) {
+  const toml::node* n = lookup(key);
+  if (!n) return;
+  if (!n->is_boolean()) throw InputError(full_key(key), describe(*n), "must be true or false");
+  out = *n->value<bool>();
+}
+
+void StrictTable::read(const std::string& key, std::string& out) {
+  const toml::node* n = lookup(key);
+  if (!n) return;
+  if (!n->is_string()) throw InputError(full_key(key), describe(*n), "must be a string (in quotes)");
+  out = *n->value<std::string>();
+}
+
+void StrictTable::read(const std::string& key, long long& out) {
+  const toml::node* n = lookup(key);
+  if (!n) return;
+  if (n->is_integer()) {
+    out = *n->value<long long>();
+    return;
+  }
+  if (n->is_floating_point()) {
+    const double d = *n->value<double>();
+    if (d == static_cast<double>(static_cast<long long>(d))) {
+      out = static_cast<long long>(d);
+      return;
+    }
+  }
+  throw InputError(full_key(key), describe(*n), "must be an integer");
+}
+
+StrictTable StrictTable::sub(const std::string& key) {
+  const toml::node* n = lookup(key);
+  if (n && !n->is_table()) throw InputError(full_key(key), describe(*n), "must be a table ([" + full_key(key) + "])");
+  return StrictTable(n ? n->as_table() : nullptr, full_key(key));
+}
+
+void StrictTable::finish() const {
+  if (!table_) return;
+  const std::vector<std::string> valid(known_.begin(), known_.end());
+  for (const auto& [k, node] : *table_) {
+    const std::string key(k.str());
+    if (known_.count(key)) continue;
+    std::string allowed = "unknown key";
+    const std::string near = nearest_key(key, valid);
+    if (!near.empty()) allowed += "; did you mean " + full_key(near) + "?";
+    std::string list;
+    for (const auto& v : valid) list += (list.empty() ? "" : ", ") + v;
+    allowed += " (valid keys" + std::string(prefix_.empty() ? "" : " in [" + prefix_ + "]") + ": " + list + ")";
+    throw InputError(full_key(key), describe(node), allowed);
+  }
+}
+
+}  // namespace dustsim

@@ -1,0 +1,61 @@
+#include "neighbor/verlet_list.hpp"
+
+#include <algorithm>
+
+namespace dustsim {
+
+void VerletList::build(const Particles& particles, const Box& box) {
+  const std::size_t n = particles.size();
+  const double max_radius = n ? *std::max_element(particles.radius.begin(), particles.radius.end()) : 0.0;
+  cells_.build(particles.position, box, 2.0 * max_radius + skin_);
+
+  start_.resize(n + 1);
+  neighbors_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    start_[i] = static_cast<std::uint32_t>(neighbors_.size());
+    add_pairs_of(i, particles, box);
+  }
+  start_[n] = static_cast<std::uint32_t>(neighbors_.size());
+  reference_positions_ = particles.position;
+  ++builds_;
+}
+
+void VerletList::add_pairs_of(std::size_t i, const Particles& particles, const Box& box) {
+  const Vec3& xi = particles.position[i];
+  const double reach_i = particles.radius[i] + skin_;
+  const std::size_t first = neighbors_.size();
+  auto consider = [&](std::uint32_t j) {
+    if (j <= i) return;
+    const double cut = reach_i + particles.radius[j];
+    if (norm2(box.minimum_image(xi - particles.position[j])) < cut * cut) neighbors_.push_back(j);
+  };
+
+  const int nc = cells_.cells_per_side();
+  if (nc < 3) {
+    // Fewer than three cells per side: the 27 neighbour cells would repeat, so
+    // test every grain (only small boxes get here).
+    for (std::uint32_t j = static_cast<std::uint32_t>(i) + 1; j < particles.size(); ++j) consider(j);
+  } else {
+    int cx, cy, cz;
+    cells_.cell_of(xi, cx, cy, cz);
+    const auto& sorted = cells_.sorted_indices();
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          const auto r = cells_.find((cx + dx + nc) % nc, (cy + dy + nc) % nc, (cz + dz + nc) % nc);
+          for (std::uint32_t s = r.begin; s < r.end; ++s) consider(sorted[s]);
+        }
+  }
+  // Ascending j within each row: memory order for the force loop.
+  std::sort(neighbors_.begin() + static_cast<std::ptrdiff_t>(first), neighbors_.end());
+}
+
+bool VerletList::needs_rebuild(const Particles& particles) const {
+  if (reference_positions_.size() != particles.size()) return true;
+  const double limit2 = 0.25 * skin_ * skin_;
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    if (norm2(particles.position[i] - reference_positions_[i]) > limit2) return true;
+  return false;
+}
+
+}  // namespace dustsim

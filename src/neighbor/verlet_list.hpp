@@ -1,0 +1,42 @@
+#pragma once
+// A half Verlet list (each pair once, j > i) with a skin, rebuilt when some grain
+// has moved more than half the skin since the last build (then no pair can have
+// come into contact unseen).
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "engine/box.hpp"
+#include "engine/particles.hpp"
+#include "neighbor/cell_table.hpp"
+
+namespace dustsim {
+
+class VerletList {
+ public:
+  explicit VerletList(double skin) : skin_(skin) {}
+
+  // Lists every pair with centre distance < R_i + R_j + skin.
+  void build(const Particles& particles, const Box& box);
+  // True when a grain has moved more than skin/2 since the last build.
+  bool needs_rebuild(const Particles& particles) const;
+
+  std::span<const std::uint32_t> neighbors_of(std::size_t i) const {
+    return {neighbors_.data() + start_[i], neighbors_.data() + start_[i + 1]};
+  }
+  std::size_t pair_count() const { return neighbors_.size(); }
+  std::uint64_t builds() const { return builds_; }
+  double skin() const { return skin_; }
+
+ private:
+  void add_pairs_of(std::size_t i, const Particles& particles, const Box& box);
+
+  double skin_;
+  std::uint64_t builds_ = 0;
+  std::vector<std::uint32_t> start_;
+  std::vector<std::uint32_t> neighbors_;
+  std::vector<Vec3> reference_positions_;
+  CellTable cells_;
+};
+
+}  // namespace dustsim

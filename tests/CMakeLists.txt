@@ -1,0 +1,20 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(dustsim_tests
+  unit/test_material.cpp
+  unit/test_contact_terms.cpp
+  unit/test_contact_model.cpp
+  unit/test_neighbor.cpp
+  unit/test_config.cpp
+  physics/test_two_grain.cpp
+  physics/test_conservation.cpp
+  physics/test_invariance.cpp
+)
+target_include_directories(dustsim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dustsim_tests PRIVATE dustsim_core GTest::gtest_main dustsim_warnings)
+gtest_discover_tests(dustsim_tests DISCOVERY_TIMEOUT 60)
+
+# The command line itself: exit codes and JSON keys.
+add_test(NAME cli COMMAND ${CMAKE_COMMAND} -DDUSTSIM=$<TARGET_FILE:dustsim>
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.cmake)

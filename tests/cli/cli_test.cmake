@@ -1,0 +1,73 @@
+# Runs the dustsim command line and checks exit codes and output.
+# Invoked by CTest with -DDUSTSIM=<path to the executable>.
+
+function(run_dustsim expected_rc must_contain)
+  execute_process(COMMAND ${DUSTSIM} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL expected_rc)
+    message(FATAL_ERROR "dustsim ${ARGN}: exit ${rc}, expected ${expected_rc}\n${out}\n${err}")
+  endif()
+  string(FIND "${out}${err}" "${must_contain}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "dustsim ${ARGN}: output lacks '${must_contain}'\n${out}\n${err}")
+  endif()
+  set(LAST_OUTPUT "${out}" PARENT_SCOPE)
+endfunction()
+
+function(json_number json key)
+  string(JSON value GET "${json}" ${key})
+  set(VALUE ${value} PARENT_SCOPE)
+endfunction()
+
+# material --json: SPEC's constants.
+run_dustsim(0 "equilibrium_overlap" material --json)
+string(JSON d GET "${LAST_OUTPUT}" equilibrium_overlap)
+string(JSON f GET "${LAST_OUTPUT}" adhesion_force)
+string(JSON vp LENGTH "${LAST_OUTPUT}" v_plast)
+foreach(k reduced_modulus shear_modulus rolling_energy grain_mass)
+  string(JSON ignored GET "${LAST_OUTPUT}" ${k})
+endforeach()
+if(vp LESS 2)
+  message(FATAL_ERROR "v_plast should list two values")
+endif()
+# CMake has no floating point; compare via scaled strings with math on integers.
+math(EXPR ok_d "0")
+if(d MATCHES "^4\\.7[3-9]|^4\\.8[0-2]")
+  set(ok_d 1)
+endif()
+if(NOT ok_d OR NOT d MATCHES "e-10$")
+  message(FATAL_ERROR "equilibrium_overlap ${d} not within 1 % of 4.78e-10")
+endif()
+if(NOT f MATCHES "^2\\.3[6-9].*e-07$|^2\\.4[01].*e-07$")
+  message(FATAL_ERROR "adhesion_force ${f} not within 1 % of 2.388e-7")
+endif()
+
+# pair --json: restitution in [0.66, 0.71].
+run_dustsim(0 "restitution" pair --v 1 --no-adhesion --json)
+string(JSON e GET "${LAST_OUTPUT}" restitution)
+string(JSON stuck GET "${LAST_OUTPUT}" stuck)
+foreach(k contact_time max_overlap)
+  string(JSON ignored GET "${LAST_OUTPUT}" ${k})
+endforeach()
+if(NOT e MATCHES "^0\\.6[6-9]|^0\\.70")
+  message(FATAL_ERROR "restitution ${e} not in [0.66, 0.71)")
+endif()
+if(NOT stuck STREQUAL "OFF" AND NOT stuck STREQUAL "false")
+  message(FATAL_ERROR "stuck = ${stuck}")
+endif()
+run_dustsim(0 "\"stuck\": true" pair --v 0.05 --json)
+
+# vfrag --json: keys and definition.
+run_dustsim(0 "smallest relative speed" vfrag --json --tolerance 1e-3)
+foreach(k v_frag_relative v_frag_per_grain e_break)
+  string(JSON ignored GET "${LAST_OUTPUT}" ${k})
+endforeach()
+
+# Help and bad input: clear message, non-zero exit.
+run_dustsim(0 "--no-adhesion" pair --help)
+run_dustsim(0 "--json" material --help)
+run_dustsim(2 "material.poisson_ratio = 0.6: must be in [0, 0.5)" material --set material.poisson_ratio=0.6)
+run_dustsim(2 "did you mean material.density" material --set material.densty=2000)
+run_dustsim(2 "b = " pair --v 1 --b 2e-6)
+run_dustsim(2 "v = -1" pair --v -1)
+run_dustsim(2 "config file" material --config no-such-file.toml)
+run_dustsim(106 "required" pair)

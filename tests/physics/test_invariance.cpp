@@ -1,0 +1,80 @@
+// Results do not depend on grain order, on the frame, or on rebuild timing.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+#include <random>
+
+#include "engine/simulation.hpp"
+#include "support/grain_systems.hpp"
+
+namespace dustsim {
+namespace {
+
+constexpr double kBox = 1e-4;
+const Vec3 kCentre{kBox / 2, kBox / 2, kBox / 2};
+constexpr int kSteps = 300;
+
+Particles clump() { return test::random_clump(silica(), 216, kCentre, 2.0, 1e6, 11); }
+
+Simulation simulate(Particles p, double skin = 0.1e-6) {
+  const ModelSettings s;
+  Simulation sim(std::move(p), Box{kBox}, ContactModel(silica(), s), {s.time_step, skin});
+  sim.run(kSteps);
+  return sim;
+}
+
+// Largest distance between the grains of two runs, matched by id, after mapping
+// the second run's positions back through `inverse`.
+template <class Map>
+double max_mismatch(const Particles& a, const Particles& b, Map inverse) {
+  std::vector<std::size_t> index_of(a.size());
+  for (std::size_t i = 0; i < b.size(); ++i) index_of[b.id[i]] = i;
+  double worst = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, norm(a.position[i] - inverse(b.position[index_of[a.id[i]]])));
+  return worst;
+}
+
+// The grains move ~2 m/s * 300 * 50 ps = 3e-8 m; round-off differences in the
+// force sums (~1e-16 relative) grow through the many-contact dynamics but stay
+// below 1e-15 m, 1e-9 of the grain radius.
+constexpr double kTolerance = 1e-15;
+
+TEST(Invariance, GrainOrderDoesNotMatter) {
+  const Particles base = clump();
+  std::vector<std::size_t> perm(base.size());
+  std::iota(perm.begin(), perm.end(), 0);
+  std::shuffle(perm.begin(), perm.end(), std::mt19937_64(3));
+  Particles shuffled;
+  for (std::size_t k : perm) {
+    shuffled.add(base.position[k], base.velocity[k], base.radius[k], 2000, 0, base.spin[k]);
+    shuffled.id.back() = base.id[k];
+  }
+  const Simulation a = simulate(base), b = simulate(shuffled);
+  EXPECT_LT(max_mismatch(a.particles(), b.particles(), [](const Vec3& x) { return x; }), kTolerance);
+}
+
+TEST(Invariance, RigidRotationOfTheSystem) {
+  const Particles base = clump();
+  const Mat3 rot = rotation_about(Vec3{1, 2, 2} / 3.0, 0.7);
+  const Mat3 back = rotation_about(Vec3{1, 2, 2} / 3.0, -0.7);
+  Particles turned = base;
+  for (std::size_t i = 0; i < base.size(); ++i) {
+    turned.position[i] = kCentre + rot * (base.position[i] - kCentre);
+    turned.velocity[i] = rot * base.velocity[i];
+    turned.spin[i] = rot * base.spin[i];
+  }
+  const Simulation a = simulate(base), b = simulate(turned);
+  EXPECT_LT(max_mismatch(a.particles(), b.particles(), [&](const Vec3& x) { return kCentre + back * (x - kCentre); }),
+            10 * kTolerance);
+}
+
+TEST(Invariance, VerletSkinChangesOnlyRebuildTiming) {
+  const Simulation a = simulate(clump(), 0.05e-6), b = simulate(clump(), 0.4e-6);
+  EXPECT_NE(a.neighbors().builds(), b.neighbors().builds());
+  // Same pairs in contact at every step, summed in the same order: bit-identical.
+  EXPECT_EQ(max_mismatch(a.particles(), b.particles(), [](const Vec3& x) { return x; }), 0.0);
+}
+
+}  // namespace
+}  // namespace dustsim

@@ -1,0 +1,136 @@
+// Two-grain runs through the full engine: restitution, sticking, contact time,
+// and the dimer break-up threshold (SPEC 3).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/material.hpp"
+#include "experiments/two_grain.hpp"
+
+namespace dustsim {
+namespace {
+
+// Independent reference: the 1D normal law m_eff x'' = -f_rep(x, x') for the overlap
+// x, integrated by classical RK4 with a step 500x finer than the engine's, and the
+// exit crossing interpolated. Returns the restitution coefficient.
+double reference_restitution(const Material& m, double v) {
+  const DerivedConstants d = derive(m);
+  const double k = 4.0 / 3.0 * d.reduced_modulus * std::sqrt(d.reduced_radius);
+  const double m_eff = d.grain_mass / 2;
+  auto acc = [&](double x, double xd) { return -k * std::sqrt(std::max(x, 0.0)) * (x + m.damping_time * xd) / m_eff; };
+  const double h = 1e-13;
+  double x = 0, xd = v;
+  while (true) {
+    const double k1x = xd, k1v = acc(x, xd);
+    const double k2x = xd + h / 2 * k1v, k2v = acc(x + h / 2 * k1x, xd + h / 2 * k1v);
+    const double k3x = xd + h / 2 * k2v, k3v = acc(x + h / 2 * k2x, xd + h / 2 * k2v);
+    const double k4x = xd + h * k3v, k4v = acc(x + h * k3x, xd + h * k3v);
+    x += h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
+    xd += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+    if (x < 0) return -xd / v;
+  }
+}
+
+ModelSettings no_adhesion() {
+  ModelSettings s;
+  s.adhesion = false;
+  return s;
+}
+
+TEST(PairCollision, RestitutionAtOneMeterPerSecond) {
+  const PairCollisionResult r = run_pair_collision(silica(), no_adhesion(), {1.0});
+  ASSERT_TRUE(r.touched);
+  ASSERT_FALSE(r.stuck);
+  // SPEC 3: 0.69 fitted, 0.680 from an independent integration of this law.
+  EXPECT_GT(r.restitution, 0.66);
+  EXPECT_LT(r.restitution, 0.71);
+}
+
+TEST(PairCollision, RestitutionMatchesIndependentIntegrationAndFallsWithSpeed) {
+  double previous = 1.0;
+  for (double v : {0.1, 1.0, 10.0}) {
+    const PairCollisionResult r = run_pair_collision(silica(), no_adhesion(), {v});
+    const double ref = reference_restitution(silica(), v);
+    // Velocity Verlet at dt = 50 ps resolves the contact with 60-150 steps; its
+    // error on e is below 0.2 % (measured 0.01-0.07 %).
+    EXPECT_NEAR(r.restitution, ref, 2e-3 * ref) << "v = " << v;
+    EXPECT_LT(r.restitution, previous) << "v = " << v;
+    previous = r.restitution;
+  }
+  // SPEC 3: about 0.78 at 0.1 m/s, 0.55 at 10 m/s.
+  EXPECT_NEAR(reference_restitution(silica(), 0.1), 0.78, 0.01);
+  EXPECT_NEAR(reference_restitution(silica(), 10.0), 0.55, 0.01);
+}
+
+TEST(PairCollision, ClippedRepulsionGivesThePapersValue) {
+  ModelSettings s = no_adhesion();
+  s.clip_repulsion = true;
+  const PairCollisionResult r = run_pair_collision(silica(), s, {1.0});
+  EXPECT_NEAR(r.restitution, 0.69, 0.005);  // measured 0.691 (RK4: 0.6909)
+}
+
+TEST(PairCollision, ElasticHertzContactIsLosslessWithClosedFormDuration) {
+  ModelSettings s = no_adhesion();
+  s.damping = false;
+  const Material m = silica();
+  const PairCollisionResult r = run_pair_collision(m, s, {1.0});
+  EXPECT_NEAR(r.restitution, 1.0, 1e-4);  // Verlet: energy error O(dt^2), ~1e-5 here
+  // t_c = 2.9432 delta_max / v, delta_max = (5 m_eff v^2 / (4 k))^(2/5): within 0.5 %
+  // (the crossings are interpolated linearly within a step of ~1 % of t_c).
+  EXPECT_NEAR(r.contact_time, hertz_contact_time(m, 1.0), 5e-3 * r.contact_time);
+  const DerivedConstants d = derive(m);
+  const double k = 4.0 / 3.0 * d.reduced_modulus * std::sqrt(d.reduced_radius);
+  const double delta_max = std::pow(5.0 * (d.grain_mass / 2) / (4.0 * k), 0.4);
+  EXPECT_NEAR(r.max_overlap, delta_max, 2e-3 * delta_max);
+}
+
+TEST(PairCollision, AdhesionMakesSlowPairsStickAndLowersRestitution) {
+  const PairCollisionResult slow = run_pair_collision(silica(), ModelSettings{}, {0.05});
+  EXPECT_TRUE(slow.stuck);
+  EXPECT_EQ(slow.restitution, 0.0);
+  const PairCollisionResult fast = run_pair_collision(silica(), ModelSettings{}, {1.0});
+  EXPECT_FALSE(fast.stuck);
+  EXPECT_LT(fast.restitution, run_pair_collision(silica(), no_adhesion(), {1.0}).restitution);
+}
+
+TEST(PairCollision, OffCentreCollisionSpinsTheGrainsAndConservesEnergyBudget) {
+  const double r = silica().grain_radius;
+  const PairCollisionResult res = run_pair_collision(silica(), no_adhesion(), {2.0, 0.8 * r});
+  ASSERT_TRUE(res.touched);
+  EXPECT_NEAR(res.normal_speed_in, 2.0 * std::sqrt(1.0 - 0.16), 1e-3);  // v cos(theta), sin(theta) = b / 2R
+  EXPECT_GT(res.spin_out, 0.0);  // sliding friction made them spin
+  EXPECT_LT(res.kinetic_energy_out, res.kinetic_energy_in);
+}
+
+TEST(FragmentationVelocity, UndampedMatchesWorkOfAdhesion) {
+  // Without damping, splitting the dimer costs the work against adhesion minus the
+  // stored elastic energy: W = f_adh delta_equ - 2/5 f_adh delta_equ = 3/5 f_adh delta_equ,
+  // and (m/4) v_frag^2 = W. The bisection resolves v to 1e-4; Verlet's energy error
+  // over the short separation is far smaller.
+  const Material m = silica();
+  ModelSettings s;
+  s.damping = false;
+  const DerivedConstants d = derive(m);
+  const double expected = std::sqrt(4.0 * 0.6 * d.adhesion_force * d.equilibrium_overlap / d.grain_mass);
+  const FragmentationVelocity v = find_fragmentation_velocity(m, s, 1e-4);
+  EXPECT_NEAR(v.relative, expected, 3e-3 * expected);
+}
+
+TEST(FragmentationVelocity, ThresholdIsBracketedByRunsThatDoAndDoNotSplit) {
+  const Material m = silica();
+  const ModelSettings s;
+  const FragmentationVelocity v = find_fragmentation_velocity(m, s, 1e-4);
+  EXPECT_FALSE(dimer_splits(m, s, 0.99 * v.relative));
+  EXPECT_TRUE(dimer_splits(m, s, 1.01 * v.relative));
+  EXPECT_FALSE(dimer_splits(m, s, v.low));
+  EXPECT_TRUE(dimer_splits(m, s, v.high));
+  EXPECT_NEAR(v.break_energy, derive(m).grain_mass / 4 * v.relative * v.relative, 1e-30);
+  // Damping dissipates energy while the contact opens, so the threshold lies above
+  // the undamped one.
+  ModelSettings undamped;
+  undamped.damping = false;
+  EXPECT_GT(v.relative, find_fragmentation_velocity(m, undamped, 1e-3).high);
+}
+
+}  // namespace
+}  // namespace dustsim

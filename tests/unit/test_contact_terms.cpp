@@ -1,0 +1,130 @@
+// Each force term against its closed form (SPEC 2), including caps and regularisation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "contact/adhesion.hpp"
+#include "contact/normal_hertz.hpp"
+#include "contact/rolling.hpp"
+#include "contact/sliding.hpp"
+#include "contact/twisting.hpp"
+#include "core/material.hpp"
+
+namespace dustsim {
+namespace {
+
+using std::numbers::pi;
+
+const Material kSilica = silica();
+const double kRate = 0.1 / 50e-12;  // c / dt
+const PairInertia kPair{derive(kSilica).grain_mass, derive(kSilica).moment_of_inertia};
+
+ContactGeometry geometry(double overlap, double rate = 0.0, Vec3 vt = {}, Vec3 spin = {}) {
+  ContactGeometry g{};
+  g.normal = {0, 0, 1};
+  g.overlap = overlap;
+  g.overlap_rate = rate;
+  g.reduced_radius = 0.38e-6;
+  g.contact_radius = std::sqrt(overlap * g.reduced_radius);
+  g.lever_i = g.lever_j = 0.76e-6 - overlap / 2;
+  g.tangential_velocity = vt;
+  g.relative_spin = spin;
+  return g;
+}
+
+TEST(NormalHertz, ElasticPartIsHertz) {
+  const normal_hertz::Params p{27.8e9, 0.0, false};
+  const double delta = 1e-9;
+  // 4/3 M sqrt(R_red) delta^(3/2)
+  EXPECT_DOUBLE_EQ(normal_hertz::force(geometry(delta), p), 4.0 / 3.0 * 27.8e9 * std::sqrt(0.38e-6) * std::pow(delta, 1.5));
+  // Doubling the overlap multiplies the force by 2^(3/2).
+  EXPECT_NEAR(normal_hertz::force(geometry(2 * delta), p) / normal_hertz::force(geometry(delta), p),
+              std::pow(2.0, 1.5), 1e-12);
+}
+
+TEST(NormalHertz, DampingIsLinearInOverlapRate) {
+  const normal_hertz::Params p{27.8e9, 0.5e-9, false};
+  const double delta = 1e-9, rate = 0.7;
+  const double f0 = normal_hertz::force(geometry(delta), p);
+  const double f = normal_hertz::force(geometry(delta, rate), p);
+  // f - f0 = 4/3 M sqrt(R_red delta) A d(delta)/dt
+  EXPECT_NEAR(f - f0, 4.0 / 3.0 * 27.8e9 * std::sqrt(0.38e-6 * delta) * 0.5e-9 * rate, 1e-12 * f0);
+  EXPECT_NEAR(normal_hertz::force(geometry(delta, -rate), p) - f0, -(f - f0), 1e-12 * f0);
+}
+
+TEST(NormalHertz, UnclippedDampingCanPullClippedCannot) {
+  const double delta = 1e-10, rate = -10.0;  // separating fast: A rate dominates delta
+  EXPECT_LT(normal_hertz::force(geometry(delta, rate), {27.8e9, 0.5e-9, false}), 0.0);
+  EXPECT_EQ(normal_hertz::force(geometry(delta, rate), {27.8e9, 0.5e-9, true}), 0.0);
+}
+
+TEST(NormalHertz, ElasticEnergyIsIntegralOfForce) {
+  const normal_hertz::Params p{27.8e9, 0.0, false};
+  const double delta = 2e-9, h = 1e-14;
+  const double numeric = (normal_hertz::elastic_energy(delta + h, 0.38e-6, p) -
+                          normal_hertz::elastic_energy(delta - h, 0.38e-6, p)) / (2 * h);
+  EXPECT_NEAR(numeric, normal_hertz::force(geometry(delta), p), 1e-6 * numeric);
+}
+
+TEST(Adhesion, ConstantForceAndLinearEnergy) {
+  EXPECT_NEAR(adhesion::force(0.38e-6, {0.05}), 2.388e-7, 1e-10);
+  EXPECT_DOUBLE_EQ(adhesion::force(0.38e-6, {0.05}), 4 * pi * 0.38e-6 * 0.05);
+  EXPECT_DOUBLE_EQ(adhesion::energy(1e-9, 0.38e-6, {0.05}), -4 * pi * 0.38e-6 * 0.05 * 1e-9);
+}
+
+TEST(Sliding, LinearBelowCapOpposingMotion) {
+  const sliding::Params p{kSilica.shear_modulus(), kRate};
+  const Vec3 vt{1e-3, 2e-3, 0};  // slow: eta_t |v_t| far below the cap
+  const Vec3 f = sliding::force(geometry(5e-10, 0, vt), kPair, p);
+  const double eta = kRate * kPair.mass;  // 0.1 m / dt
+  EXPECT_NEAR(f.x, -eta * vt.x, 1e-12 * eta * norm(vt));
+  EXPECT_NEAR(f.y, -eta * vt.y, 1e-12 * eta * norm(vt));
+  EXPECT_EQ(f.z, 0.0);
+}
+
+TEST(Sliding, CappedAtHalfGPiASquared) {
+  const sliding::Params p{kSilica.shear_modulus(), kRate};
+  const ContactGeometry g = geometry(5e-10, 0, {30.0, 0, 0});
+  const double cap = 0.5 * kSilica.shear_modulus() * pi * 5e-10 * 0.38e-6;
+  ASSERT_GT(kRate * kPair.mass * 30.0, cap);  // this speed is beyond the cap
+  const Vec3 f = sliding::force(g, kPair, p);
+  EXPECT_NEAR(f.x, -cap, 1e-12 * cap);
+  EXPECT_DOUBLE_EQ(sliding::force_cap(g, p), cap);
+}
+
+TEST(Sliding, ZeroAtRest) {
+  const Vec3 f = sliding::force(geometry(5e-10), kPair, {kSilica.shear_modulus(), kRate});
+  EXPECT_EQ(norm(f), 0.0);
+}
+
+TEST(Rolling, ResistsOnlyPerpendicularSpinAndIsCapped) {
+  const rolling::Params p{1e-10, kRate};
+  const double f_adh = 2.388e-7;
+  // Slow spin about x (perpendicular to n = z) and about z (twist): only x resisted.
+  const Vec3 slow{1.0, 0, 500.0};
+  const Vec3 t = rolling::torque(geometry(5e-10, 0, {}, slow), kPair, f_adh, p);
+  const double eta = kRate * kPair.inertia;  // 0.1 I / dt
+  EXPECT_NEAR(t.x, -eta * 1.0, 1e-12 * eta);
+  EXPECT_EQ(t.z, 0.0);
+  // Fast: capped at D_r = 2 f_adh xi.
+  const Vec3 fast{1e6, 0, 0};
+  ASSERT_GT(eta * 1e6, 2 * f_adh * 1e-10);
+  EXPECT_NEAR(rolling::torque(geometry(5e-10, 0, {}, fast), kPair, f_adh, p).x, -2 * f_adh * 1e-10, 1e-25);
+}
+
+TEST(Twisting, ResistsOnlySpinAboutNormalAndIsCapped) {
+  const twisting::Params p{kSilica.shear_modulus(), kRate};
+  const double eta = kRate * kPair.inertia;
+  const Vec3 t = twisting::torque(geometry(5e-10, 0, {}, {3.0, 0, 1.0}), kPair, p);
+  EXPECT_EQ(t.x, 0.0);
+  EXPECT_NEAR(t.z, -eta * 1.0, 1e-12 * eta);
+  const ContactGeometry g = geometry(5e-10, 0, {}, {0, 0, -1e9});
+  const double a = std::sqrt(5e-10 * 0.38e-6);
+  const double cap = kSilica.shear_modulus() * a * a * a / (3 * pi);
+  ASSERT_GT(eta * 1e9, cap);
+  EXPECT_NEAR(twisting::torque(g, kPair, p).z, cap, 1e-12 * cap);
+}
+
+}  // namespace
+}  // namespace dustsim

@@ -1,0 +1,118 @@
+// Neighbour search against brute force, in a sparse periodic box and across its edges.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+#include <utility>
+
+#include "neighbor/verlet_list.hpp"
+
+namespace dustsim {
+namespace {
+
+using PairSet = std::set<std::pair<std::uint32_t, std::uint32_t>>;
+
+PairSet brute_force(const Particles& p, const Box& box, double skin) {
+  PairSet out;
+  for (std::uint32_t i = 0; i < p.size(); ++i)
+    for (std::uint32_t j = i + 1; j < p.size(); ++j) {
+      const double cut = p.radius[i] + p.radius[j] + skin;
+      if (norm2(box.minimum_image(p.position[i] - p.position[j])) < cut * cut) out.insert({i, j});
+    }
+  return out;
+}
+
+PairSet listed(const VerletList& list, std::size_t n) {
+  PairSet out;
+  for (std::uint32_t i = 0; i < n; ++i)
+    for (std::uint32_t j : list.neighbors_of(i)) {
+      EXPECT_GT(j, i);
+      out.insert({i, j});
+    }
+  return out;
+}
+
+// Grains clustered in a few blobs, some straddling the box faces and corner,
+// some far away (a large sparse box), with unwrapped coordinates several boxes out.
+Particles blobs(const Box& box, std::uint64_t seed, bool polydisperse) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Particles p;
+  const double r = 0.76e-6;
+  const Vec3 centres[] = {{0, 0, 0}, {box.side / 2, box.side / 2, 0}, {box.side * 0.3, box.side * 0.9, box.side * 0.5}};
+  for (const Vec3& c : centres)
+    for (int k = 0; k < 300; ++k) {
+      const Vec3 offset = 12 * r * Vec3{u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5};
+      const double image = std::floor(4 * u(rng)) - 2;  // unwrapped: shifted by whole boxes
+      p.add(c + offset + Vec3{image * box.side, 0, -image * box.side}, {}, polydisperse ? r * (0.5 + u(rng)) : r, 2000);
+    }
+  return p;
+}
+
+TEST(VerletList, MatchesBruteForceInSparsePeriodicBox) {
+  const Box box{5e-4};  // the reference box: ~3e7 cells, never allocated
+  for (bool poly : {false, true}) {
+    const Particles p = blobs(box, 3, poly);
+    VerletList list(0.2e-6);
+    list.build(p, box);
+    const PairSet expected = brute_force(p, box, 0.2e-6);
+    EXPECT_GT(expected.size(), 500u);
+    EXPECT_EQ(listed(list, p.size()), expected);
+  }
+}
+
+TEST(VerletList, SmallBoxFallsBackToAllPairs) {
+  const Box box{4e-6};  // fewer than three cells per side
+  Particles p;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, box.side);
+  for (int k = 0; k < 40; ++k) p.add({u(rng), u(rng), u(rng)}, {}, 0.76e-6, 2000);
+  VerletList list(0.2e-6);
+  list.build(p, box);
+  EXPECT_EQ(listed(list, p.size()), brute_force(p, box, 0.2e-6));
+}
+
+TEST(VerletList, RebuildWhenAGrainMovesHalfTheSkin) {
+  const Box box{1e-4};
+  Particles p;
+  p.add({1e-5, 1e-5, 1e-5}, {}, 0.76e-6, 2000);
+  p.add({2e-5, 1e-5, 1e-5}, {}, 0.76e-6, 2000);
+  VerletList list(0.2e-6);
+  list.build(p, box);
+  EXPECT_FALSE(list.needs_rebuild(p));
+  p.position[1].x += 0.099e-6;
+  EXPECT_FALSE(list.needs_rebuild(p));
+  p.position[1].x += 0.002e-6;
+  EXPECT_TRUE(list.needs_rebuild(p));
+}
+
+TEST(CellTable, MemoryScalesWithGrainsNotBox) {
+  const Box box{5e-4};
+  const Particles p = blobs(box, 9, false);
+  CellTable cells;
+  cells.build(p.position, box, 1.72e-6);
+  EXPECT_GT(cells.cells_per_side(), 250);
+  EXPECT_LE(cells.occupied_cells(), p.size());
+  // Every grain is found in its own cell.
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    int cx, cy, cz;
+    cells.cell_of(p.position[i], cx, cy, cz);
+    const auto r = cells.find(cx, cy, cz);
+    bool found = false;
+    for (auto s = r.begin; s < r.end; ++s) found |= cells.sorted_indices()[s] == i;
+    EXPECT_TRUE(found) << i;
+  }
+}
+
+TEST(Box, MinimumImageAndFold) {
+  const Box box{1.0};
+  EXPECT_NEAR(box.minimum_image({0.9, -0.9, 3.2}).x, -0.1, 1e-15);
+  EXPECT_NEAR(box.minimum_image({0.9, -0.9, 3.2}).y, 0.1, 1e-15);
+  EXPECT_NEAR(box.minimum_image({0.9, -0.9, 3.2}).z, 0.2, 1e-15);
+  EXPECT_NEAR(box.fold(-0.25), 0.75, 1e-15);
+  EXPECT_NEAR(box.fold(7.5), 0.5, 1e-15);
+  EXPECT_LT(box.fold(-1e-18), 1.0);
+}
+
+}  // namespace
+}  // namespace dustsim
