@@ -19,6 +19,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(OpenMP REQUIRED)
+find_package(PNG REQUIRED)
 
 # Warnings for every target of the project.
 add_library(dustsim_warnings INTERFACE)

@@ -4,5 +4,9 @@ add_executable(dustsim
   cmd_material.cpp
   cmd_pair.cpp
   cmd_vfrag.cpp
+  cmd_grow.cpp
+  cmd_collide.cpp
+  cmd_analyze.cpp
+  progress.cpp
 )
 target_link_libraries(dustsim PRIVATE dustsim_core CLI11::CLI11 dustsim_warnings)

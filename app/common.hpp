@@ -27,5 +27,8 @@ void print_json(const nlohmann::json& result);
 void register_material(CLI::App& app);
 void register_pair(CLI::App& app);
 void register_vfrag(CLI::App& app);
+void register_grow(CLI::App& app);
+void register_collide(CLI::App& app);
+void register_analyze(CLI::App& app);
 
 }  // namespace dustsim::cli

@@ -14,6 +14,9 @@ int main(int argc, char** argv) {
   dustsim::cli::register_material(app);
   dustsim::cli::register_pair(app);
   dustsim::cli::register_vfrag(app);
+  dustsim::cli::register_grow(app);
+  dustsim::cli::register_collide(app);
+  dustsim::cli::register_analyze(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

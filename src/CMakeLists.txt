@@ -7,11 +7,24 @@ add_library(dustsim_core STATIC
   neighbor/cell_table.cpp
   neighbor/verlet_list.cpp
   experiments/two_grain.cpp
+  experiments/collision_run.cpp
+  experiments/collision_job.cpp
+  generate/cluster_growth.cpp
+  generate/collision_setup.cpp
+  analysis/filling_factor.cpp
+  analysis/fragments.cpp
+  analysis/outcome.cpp
   io/strict_table.cpp
   io/config.cpp
   io/json_report.cpp
+  io/atomic_file.cpp
+  io/grain_file.cpp
+  io/snapshot_writers.cpp
+  io/pictures.cpp
+  render/image.cpp
+  render/sphere_renderer.cpp
 )
 target_include_directories(dustsim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(dustsim_core
-  PUBLIC fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX
+  PUBLIC fmt::fmt PNG::PNG nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX
   PRIVATE dustsim_warnings)

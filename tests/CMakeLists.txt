@@ -7,6 +7,7 @@ add_executable(dustsim_tests
   unit/test_contact_model.cpp
   unit/test_neighbor.cpp
   unit/test_config.cpp
+  unit/test_render.cpp
   physics/test_two_grain.cpp
   physics/test_conservation.cpp
   physics/test_invariance.cpp

@@ -1,5 +1,9 @@
 #include "engine/simulation.hpp"
 
+#include <omp.h>
+
+#include <algorithm>
+
 namespace dustsim {
 
 namespace {
@@ -28,32 +32,27 @@ void Simulation::run(std::uint64_t steps) {
 void Simulation::half_kick() {
   const double half_dt = 0.5 * settings_.time_step;
   Particles& p = particles_;
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  for_each_grain([&](std::size_t i) {
     p.velocity[i] += (half_dt * p.inv_mass[i]) * p.force[i];
     p.spin[i] += (half_dt * p.inv_inertia[i]) * p.torque[i];
-  }
+  });
 }
 
 void Simulation::step() {
   half_kick();
   const double dt = settings_.time_step;
   Particles& p = particles_;
-  for (std::size_t i = 0; i < p.size(); ++i) p.position[i] += dt * p.velocity[i];
+  for_each_grain([&](std::size_t i) { p.position[i] += dt * p.velocity[i]; });
   if (neighbors_.needs_rebuild(p)) neighbors_.build(p, box_);
   compute_forces();
   half_kick();
   ++steps_;
 }
 
-void Simulation::compute_forces() {
-  Particles& p = particles_;
-  const std::size_t n = p.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    p.force[i] = {};
-    p.torque[i] = {};
-  }
+std::size_t Simulation::accumulate_forces(std::size_t first, std::size_t last, Vec3* force, Vec3* torque) const {
+  const Particles& p = particles_;
   std::size_t contacts = 0;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = first; i < last; ++i) {
     const Vec3 xi = p.position[i];
     const double ri = p.radius[i];
     for (const std::uint32_t j : neighbors_.neighbors_of(i)) {
@@ -65,13 +64,63 @@ void Simulation::compute_forces() {
       const ContactGeometry g = make_contact_geometry(d, std::sqrt(d2), ri, p.radius[j], p.velocity[i],
                                                       p.velocity[j], p.spin[i], p.spin[j]);
       const ContactForces f = model_.evaluate(g, pair_inertia(p, i, j));
-      p.force[i] += f.force_i;
-      p.force[j] -= f.force_i;
-      p.torque[i] += f.torque_i;
-      p.torque[j] += f.torque_j;
+      force[i] += f.force_i;
+      force[j] -= f.force_i;
+      torque[i] += f.torque_i;
+      torque[j] += f.torque_j;
+    }
+  }
+  return contacts;
+}
+
+void Simulation::compute_forces() {
+  Particles& p = particles_;
+  const std::size_t n = p.size();
+  const int threads = settings_.threads;
+  if (threads <= 1) {
+    std::fill(p.force.begin(), p.force.end(), Vec3{});
+    std::fill(p.torque.begin(), p.torque.end(), Vec3{});
+    contacts_ = accumulate_forces(0, n, p.force.data(), p.torque.data());
+    return;
+  }
+  thread_force_.resize(threads);
+  thread_torque_.resize(threads);
+  std::size_t contacts = 0;
+#pragma omp parallel num_threads(threads) reduction(+ : contacts)
+  {
+    const int t = omp_get_thread_num();
+    std::vector<Vec3>& f = thread_force_[t];
+    std::vector<Vec3>& tq = thread_torque_[t];
+    f.assign(n, Vec3{});
+    tq.assign(n, Vec3{});
+    // Rows split so each thread gets about the same number of listed pairs.
+    const std::size_t first = neighbors_.row_split(t, threads), last = neighbors_.row_split(t + 1, threads);
+    contacts += accumulate_forces(first, last, f.data(), tq.data());
+#pragma omp barrier
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
+      Vec3 fi, ti;
+      for (int k = 0; k < threads; ++k) {
+        fi += thread_force_[k][i];
+        ti += thread_torque_[k][i];
+      }
+      p.force[i] = fi;
+      p.torque[i] = ti;
     }
   }
   contacts_ = contacts;
+}
+
+std::vector<std::pair<std::uint32_t, std::uint32_t>> Simulation::contact_pairs() const {
+  const Particles& p = particles_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (const std::uint32_t j : neighbors_.neighbors_of(i)) {
+      const double reach = p.radius[i] + p.radius[j];
+      if (norm2(box_.minimum_image(p.position[i] - p.position[j])) < reach * reach)
+        pairs.emplace_back(static_cast<std::uint32_t>(i), j);
+    }
+  return pairs;
 }
 
 Energies Simulation::energies() const {

@@ -7,6 +7,8 @@
 //   v += dt/2 F/m,  w += dt/2 tau/I                  (second half kick)
 // Spheres need no orientation for the physics, so none is integrated.
 #include <cstdint>
+#include <utility>
+#include <vector>
 
 #include "contact/contact_model.hpp"
 #include "engine/box.hpp"
@@ -25,6 +27,7 @@ struct Energies {
 struct SimulationSettings {
   double time_step = 50e-12;  // dt [s]
   double skin = 0.2e-6;       // Verlet skin [m]
+  int threads = 1;            // OpenMP threads for forces and integration
 };
 
 class Simulation {
@@ -51,10 +54,26 @@ class Simulation {
   std::size_t contact_count() const { return contacts_; }
 
   Energies energies() const;
+  // Pairs (i < j) that overlap now.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> contact_pairs() const;
 
  private:
   void compute_forces();
+  // Forces of rows [first, last) of the neighbour list into force/torque buffers.
+  std::size_t accumulate_forces(std::size_t first, std::size_t last, Vec3* force, Vec3* torque) const;
   void half_kick();
+  // Calls fn(i) for every grain; in parallel only when there is enough work to
+  // pay for starting the threads (an OpenMP region costs about a microsecond).
+  template <class Fn>
+  void for_each_grain(Fn&& fn) {
+    const auto n = static_cast<std::ptrdiff_t>(particles_.size());
+    if (settings_.threads <= 1 || n < 1024) {
+      for (std::ptrdiff_t i = 0; i < n; ++i) fn(static_cast<std::size_t>(i));
+      return;
+    }
+#pragma omp parallel for schedule(static) num_threads(settings_.threads)
+    for (std::ptrdiff_t i = 0; i < n; ++i) fn(static_cast<std::size_t>(i));
+  }
 
   Particles particles_;
   Box box_;
@@ -63,6 +82,10 @@ class Simulation {
   VerletList neighbors_;
   std::uint64_t steps_ = 0;
   std::size_t contacts_ = 0;
+  // Per-thread force and torque buffers (threads > 1): each thread sums its rows'
+  // pair forces into its own buffer, then the buffers are added in thread order,
+  // so results are bit-identical for a given thread count, without atomics.
+  std::vector<std::vector<Vec3>> thread_force_, thread_torque_;
 };
 
 }  // namespace dustsim

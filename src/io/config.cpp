@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/validate.hpp"
+#include "io/json_report.hpp"
 #include "io/strict_table.hpp"
 
 namespace dustsim {
@@ -15,8 +16,11 @@ namespace {
 // Short names accepted by --set, with the full key each stands for.
 const std::map<std::string, std::string>& aliases() {
   static const std::map<std::string, std::string> a = {
-      {"dt", "model.time_step"},
-      {"skin", "engine.skin"},
+      {"dt", "model.time_step"},        {"skin", "engine.skin"},
+      {"threads", "engine.threads"},    {"n", "collision.grains"},
+      {"phi", "collision.filling_factor"}, {"v", "collision.speed"},
+      {"b", "collision.impact_parameter"}, {"t_end", "collision.duration"},
+      {"seed", "collision.seed"},       {"box", "collision.box"},
   };
   return a;
 }
@@ -47,6 +51,39 @@ void read_model(StrictTable t, ModelSettings& s) {
 
 void read_engine(StrictTable t, SimulationSettings& s) {
   t.read("skin", s.skin);
+  long long threads = s.threads;
+  t.read("threads", threads);
+  if (threads < 1 || threads > 1024)
+    throw InputError("engine.threads", std::to_string(threads), "must be in [1, 1024]");
+  s.threads = static_cast<int>(threads);
+  t.finish();
+}
+
+void read_collision(StrictTable t, CollisionSpec& c) {
+  long long grains = static_cast<long long>(c.grains);
+  t.read("grains", grains);
+  if (grains < 1) throw InputError("collision.grains", std::to_string(grains), "must be >= 1");
+  c.grains = static_cast<std::size_t>(grains);
+  t.read("filling_factor", c.filling_factor);
+  t.read("speed", c.speed);
+  t.read("impact_parameter", c.impact_parameter);
+  t.read("duration", c.duration);
+  long long seed = static_cast<long long>(c.seed);
+  t.read("seed", seed);
+  if (seed < 0) throw InputError("collision.seed", std::to_string(seed), "must be >= 0");
+  c.seed = static_cast<std::uint64_t>(seed);
+  t.read("box", c.box);
+  t.read("cluster_a", c.cluster_a);
+  t.read("cluster_b", c.cluster_b);
+  t.finish();
+}
+
+void read_output(StrictTable t, OutputSpec& o) {
+  t.read("thermo_every", o.thermo_every);
+  t.read("snapshot_times", o.snapshot_times);
+  t.read("image_size", o.image_size);
+  t.read("pictures", o.pictures);
+  t.read("dumps", o.dumps);
   t.finish();
 }
 
@@ -100,12 +137,37 @@ Config read_config(const toml::table& table) {
   read_material(root.sub("material"), c.material);
   read_model(root.sub("model"), c.model);
   read_engine(root.sub("engine"), c.engine);
+  read_collision(root.sub("collision"), c.collision);
+  read_output(root.sub("output"), c.output);
   root.finish();
   c.material.validate();
   c.model.validate();
+  c.collision.validate();
+  c.output.validate();
   c.engine.time_step = c.model.time_step;
   require_positive("engine.skin", c.engine.skin, "m");
   return c;
+}
+
+void OutputSpec::validate() const {
+  if (thermo_every < 1) throw InputError("output.thermo_every", std::to_string(thermo_every), "must be >= 1 (steps)");
+  if (image_size < 16 || image_size > 8192)
+    throw InputError("output.image_size", std::to_string(image_size), "must be in [16, 8192] pixels");
+  for (double t : snapshot_times) require_non_negative("output.snapshot_times", t, "s");
+}
+
+nlohmann::json to_json(const Config& c) {
+  const CollisionSpec& k = c.collision;
+  return {{"material", to_json(c.material)},
+          {"model", to_json(c.model)},
+          {"engine", {{"skin", c.engine.skin}, {"threads", c.engine.threads}}},
+          {"collision",
+           {{"grains", k.grains}, {"filling_factor", k.filling_factor}, {"speed", k.speed},
+            {"impact_parameter", k.impact_parameter}, {"duration", k.duration}, {"seed", k.seed},
+            {"box", k.box}, {"cluster_a", k.cluster_a}, {"cluster_b", k.cluster_b}}},
+          {"output",
+           {{"thermo_every", c.output.thermo_every}, {"snapshot_times", c.output.snapshot_times},
+            {"image_size", c.output.image_size}, {"pictures", c.output.pictures}, {"dumps", c.output.dumps}}}};
 }
 
 toml::table read_toml_file(const std::string& path) {

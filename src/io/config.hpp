@@ -8,16 +8,35 @@
 
 #include <toml++/toml.h>
 
+#include <nlohmann/json.hpp>
+
 #include "core/material.hpp"
 #include "engine/simulation.hpp"
+#include "generate/collision_setup.hpp"
 
 namespace dustsim {
+
+// What a collision run writes, and how often.
+struct OutputSpec {
+  long long thermo_every = 1000;       // steps between time-series rows (and progress updates)
+  std::vector<double> snapshot_times;  // simulated times [s] of extra snapshots (dump, xyz, PNG)
+  long long image_size = 800;          // PNG width and height [pixels]
+  bool pictures = true;                // PNG pictures of snapshots and the final state
+  bool dumps = true;                   // LAMMPS dump and extended XYZ of snapshots and the final state
+
+  void validate() const;
+};
 
 struct Config {
   Material material;
   ModelSettings model;
   SimulationSettings engine;
+  CollisionSpec collision;
+  OutputSpec output;
 };
+
+// The whole configuration as JSON (recorded in every result file).
+nlohmann::json to_json(const Config& c);
 
 // Parses `key=value` overrides into a TOML table (values in TOML syntax; a bare
 // word is taken as a string). Short aliases (e.g. `dt`) map to their full keys.

@@ -65,6 +65,43 @@ nlohmann::json to_json(const FragmentationVelocity& v) {
           {"bracket", {v.low, v.high}},    {"runs", v.runs},                   {"definition", kFragmentationVelocityDefinition}};
 }
 
+nlohmann::json to_json(const ClusterStructure& s) {
+  return {{"n", s.grains},
+          {"radius", s.radius},
+          {"radius_of_gyration", s.radius_of_gyration},
+          {"filling_factor", s.filling_factor},
+          {"filling_factor_global", s.filling_factor_global},
+          {"contacts", s.contacts},
+          {"centre", {s.centre.x, s.centre.y, s.centre.z}}};
+}
+
+nlohmann::json to_json(const FragmentSummary& f) {
+  return {{"size", f.size},
+          {"grains_from", f.grains_from},
+          {"velocity", {f.velocity.x, f.velocity.y, f.velocity.z}},
+          {"granular_temperature", f.granular_temperature},
+          {"filling_factor", f.filling_factor},
+          {"radius", f.radius},
+          {"radius_of_gyration", f.radius_of_gyration}};
+}
+
+nlohmann::json to_json(const CollisionOutcome& o) {
+  nlohmann::json large = nlohmann::json::array();
+  for (const auto& f : o.large_fragments) large.push_back(to_json(f));
+  return {{"grains", o.grains},
+          {"n1", o.n1},
+          {"n2", o.n2},
+          {"n_s", o.destruction},
+          {"x", o.asymmetry},
+          {"outcome", o.outcome},
+          {"filling_factor", o.filling_factor},
+          {"fragment_count", o.fragment_sizes.size()},
+          {"fragment_sizes", o.fragment_sizes},
+          {"contacts", o.contacts},
+          {"large_fragments", large},
+          {"small_fragments", {{"count", o.small_fragments}, {"grains_from", o.small_fragment_grains_from}}}};
+}
+
 nlohmann::json version_json() { return {{"version", kVersion}, {"git", kGitVersion}}; }
 
 }  // namespace dustsim

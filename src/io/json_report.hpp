@@ -2,6 +2,8 @@
 // JSON views of inputs and results, shared by the command line and result files.
 #include <nlohmann/json.hpp>
 
+#include "analysis/filling_factor.hpp"
+#include "analysis/outcome.hpp"
 #include "core/material.hpp"
 #include "engine/simulation.hpp"
 #include "experiments/two_grain.hpp"
@@ -14,6 +16,11 @@ nlohmann::json to_json(const ModelSettings& s);
 nlohmann::json derived_json(const Material& m, const ModelSettings& s);
 nlohmann::json to_json(const PairCollisionResult& r);
 nlohmann::json to_json(const FragmentationVelocity& v);
+nlohmann::json to_json(const ClusterStructure& s);
+nlohmann::json to_json(const FragmentSummary& f);
+// The outcome keys of SPEC 6: n1, n2, n_s, x, outcome, filling_factor,
+// fragment_sizes, contacts, large_fragments, small fragments' mixing.
+nlohmann::json to_json(const CollisionOutcome& o);
 // The code version, for every result.
 nlohmann::json version_json();
 

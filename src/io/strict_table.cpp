@@ -99,6 +99,19 @@ void StrictTable::read(const std::string& key, long long& out) {
   throw InputError(full_key(key), describe(*n), "must be an integer");
 }
 
+void StrictTable::read(const std::string& key, std::vector<double>& out) {
+  const toml::node* n = lookup(key);
+  if (!n) return;
+  const toml::array* a = n->as_array();
+  if (!a) throw InputError(full_key(key), describe(*n), "must be an array of numbers, e.g. [1e-6, 2e-6]");
+  std::vector<double> values;
+  for (const toml::node& item : *a) {
+    if (!item.is_number()) throw InputError(full_key(key), describe(item), "array elements must be numbers");
+    values.push_back(*item.value<double>());
+  }
+  out = std::move(values);
+}
+
 StrictTable StrictTable::sub(const std::string& key) {
   const toml::node* n = lookup(key);
   if (n && !n->is_table()) throw InputError(full_key(key), describe(*n), "must be a table ([" + full_key(key) + "])");

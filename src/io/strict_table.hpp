@@ -23,6 +23,7 @@ class StrictTable {
   void read(const std::string& key, bool& out);
   void read(const std::string& key, std::string& out);
   void read(const std::string& key, long long& out);
+  void read(const std::string& key, std::vector<double>& out);  // an array of numbers
   // A sub-table; an absent one reads as empty.
   StrictTable sub(const std::string& key);
 

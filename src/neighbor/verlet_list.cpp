@@ -50,6 +50,21 @@ void VerletList::add_pairs_of(std::size_t i, const Particles& particles, const B
   std::sort(neighbors_.begin() + static_cast<std::ptrdiff_t>(first), neighbors_.end());
 }
 
+std::size_t VerletList::row_split(int part, int parts) const {
+  const std::size_t rows = start_.empty() ? 0 : start_.size() - 1;
+  if (part <= 0) return 0;
+  if (part >= parts) return rows;
+  // Balance pairs plus rows (each row costs a little even when empty).
+  const double target = static_cast<double>(neighbors_.size() + rows) * part / parts;
+  std::size_t lo = 0, hi = rows;
+  while (lo < hi) {
+    const std::size_t mid = (lo + hi) / 2;
+    if (static_cast<double>(start_[mid] + mid) < target) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo;
+}
+
 bool VerletList::needs_rebuild(const Particles& particles) const {
   if (reference_positions_.size() != particles.size()) return true;
   const double limit2 = 0.25 * skin_ * skin_;

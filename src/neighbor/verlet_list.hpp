@@ -25,6 +25,8 @@ class VerletList {
     return {neighbors_.data() + start_[i], neighbors_.data() + start_[i + 1]};
   }
   std::size_t pair_count() const { return neighbors_.size(); }
+  // First row of part `part` of `parts` that hold about equal numbers of pairs.
+  std::size_t row_split(int part, int parts) const;
   std::uint64_t builds() const { return builds_; }
   double skin() const { return skin_; }
 

@@ -17,9 +17,9 @@ constexpr int kSteps = 300;
 
 Particles clump() { return test::random_clump(silica(), 216, kCentre, 2.0, 1e6, 11); }
 
-Simulation simulate(Particles p, double skin = 0.1e-6) {
+Simulation simulate(Particles p, double skin = 0.1e-6, int threads = 1) {
   const ModelSettings s;
-  Simulation sim(std::move(p), Box{kBox}, ContactModel(silica(), s), {s.time_step, skin});
+  Simulation sim(std::move(p), Box{kBox}, ContactModel(silica(), s), {s.time_step, skin, threads});
   sim.run(kSteps);
   return sim;
 }
@@ -74,6 +74,19 @@ TEST(Invariance, VerletSkinChangesOnlyRebuildTiming) {
   EXPECT_NE(a.neighbors().builds(), b.neighbors().builds());
   // Same pairs in contact at every step, summed in the same order: bit-identical.
   EXPECT_EQ(max_mismatch(a.particles(), b.particles(), [](const Vec3& x) { return x; }), 0.0);
+}
+
+TEST(Invariance, ThreadCount) {
+  const Simulation one = simulate(clump(), 0.1e-6, 1);
+  const Simulation two = simulate(clump(), 0.1e-6, 2);
+  const Simulation two_again = simulate(clump(), 0.1e-6, 2);
+  const auto same = [](const Vec3& x) { return x; };
+  // A fixed split of rows and a fixed order of adding the thread buffers: the
+  // same thread count reproduces bit for bit.
+  EXPECT_EQ(max_mismatch(two.particles(), two_again.particles(), same), 0.0);
+  // Another thread count sums each grain's forces in another order: round-off only.
+  EXPECT_LT(max_mismatch(one.particles(), two.particles(), same), kTolerance);
+  EXPECT_EQ(one.contact_count(), two.contact_count());
 }
 
 }  // namespace

@@ -1,0 +1,45 @@
+#pragma once
+// The outcome of a collision (SPEC 6), computable on any state.
+#include <string>
+#include <vector>
+
+#include "analysis/fragments.hpp"
+#include "engine/box.hpp"
+#include "engine/particles.hpp"
+
+namespace dustsim {
+
+inline constexpr std::size_t kLargeFragment = 10;  // fragments above this size get structure and temperature
+inline constexpr double kStickingThreshold = 0.15; // outcome "sticking" if X > this
+
+struct FragmentSummary {
+  std::size_t size = 0;
+  std::vector<std::size_t> grains_from;  // grains from each original cluster (index = origin)
+  Vec3 velocity;                         // centre-of-mass velocity [m/s]
+  // Granular temperature: the mean square velocity about the fragment's own
+  // centre-of-mass motion, per degree of freedom, T_g = <|v - V|^2> / 3 [m^2/s^2].
+  double granular_temperature = 0.0;
+  double filling_factor = 0.0;           // mean local filling factor of its grains (own grains only)
+  double radius = 0.0;                   // bounding radius about its centre of mass [m]
+  double radius_of_gyration = 0.0;       // [m]
+};
+
+struct CollisionOutcome {
+  std::size_t grains = 0;          // 2N
+  std::size_t n1 = 0, n2 = 0;      // the two largest fragments
+  double destruction = 0.0;        // N_s = 1 - (N1 + N2) / (2N)
+  double asymmetry = 0.0;          // X = (N1 - N2) / (2N)
+  std::string outcome;             // "sticking" if X > 0.15, else "fragmentation"
+  double filling_factor = 0.0;     // of the largest fragment
+  std::vector<std::size_t> fragment_sizes;      // descending
+  std::vector<FragmentSummary> large_fragments; // every fragment over kLargeFragment grains
+  std::size_t small_fragments = 0;               // fragments of kLargeFragment grains or fewer
+  std::vector<std::size_t> small_fragment_grains_from;  // their grains, by original cluster
+  std::size_t contacts = 0;
+  std::vector<double> local_filling_factor;  // per grain (within its own fragment), for pictures
+  std::vector<std::uint32_t> fragment_of;    // per grain
+};
+
+CollisionOutcome analyze_outcome(const Particles& particles, const Box& box, const ContactList& contacts);
+
+}  // namespace dustsim

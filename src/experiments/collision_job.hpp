@@ -1,0 +1,36 @@
+#pragma once
+// One collision from configuration to results: set-up, run with time series and
+// snapshots, final analysis, and every output file in one run folder.
+//
+// Files in the run folder (all written atomically):
+//   results.json            configuration, seeds, code version, clusters, outcome, timing
+//   timeseries.csv          one row every output.thermo_every steps
+//   initial.grains, final.grains   states (the grain file format, readable by `analyze`)
+//   snapshot-<step>.dump / .xyz    LAMMPS dump and extended XYZ at snapshot times and the end
+//   initial.png, final.png  grains coloured by original cluster
+//   final-filling.png       cut-away of the final state coloured by local filling factor
+//   snapshot-<step>.png     grains by original cluster at each snapshot time
+#include <functional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "experiments/collision_run.hpp"
+#include "io/config.hpp"
+
+namespace dustsim {
+
+struct JobOptions {
+  std::string out_dir;
+  // Called at every time-series row with the row and the total step count.
+  std::function<void(const ThermoRow&, std::uint64_t total_steps)> progress;
+};
+
+// Runs the collision and returns the results JSON (also written to results.json).
+nlohmann::json run_collision_job(const Config& config, const JobOptions& options);
+
+// The analysis of a state: outcome JSON, plus pictures and dumps into out_dir if not empty.
+nlohmann::json analyze_state(const Particles& particles, const Box& box, std::uint64_t step, double time,
+                             const std::string& out_dir, const OutputSpec& output);
+
+}  // namespace dustsim

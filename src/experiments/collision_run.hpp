@@ -1,0 +1,45 @@
+#pragma once
+// The collision's step loop with its periodic outputs: a time-series row every
+// K steps and snapshots at chosen times, reported to an observer.
+#include <cstdint>
+#include <vector>
+
+#include "engine/simulation.hpp"
+
+namespace dustsim {
+
+struct ThermoRow {
+  std::uint64_t step = 0;
+  double time = 0.0;                   // [s]
+  double kinetic_translational = 0.0;  // [J]
+  double kinetic_rotational = 0.0;     // [J]
+  double contact_energy = 0.0;         // elastic + adhesive [J]
+  double dissipated = 0.0;             // E_total(0) - E_total(t) [J]
+  std::size_t contacts = 0;
+  std::size_t fragments = 0;
+  std::size_t largest_fragment = 0;
+};
+
+class CollisionObserver {
+ public:
+  virtual ~CollisionObserver() = default;
+  virtual void on_thermo(const Simulation&, const ThermoRow&) {}
+  virtual void on_snapshot(const Simulation&, double /*time*/) {}
+};
+
+struct RunSchedule {
+  std::uint64_t total_steps = 0;
+  std::uint64_t thermo_every = 1000;
+  std::vector<std::uint64_t> snapshot_steps;  // ascending
+  double initial_energy = 0.0;                // E_total at step 0 [J], for the dissipated energy
+};
+
+// A time-series row for the current state (energies, contacts, fragments).
+ThermoRow thermo_row(const Simulation& sim, double initial_energy);
+
+// Runs from the simulation's current step to schedule.total_steps, calling the
+// observer at step 0 (if starting there), every thermo_every steps, at the
+// snapshot steps, and at the end.
+void run_collision(Simulation& sim, const RunSchedule& schedule, CollisionObserver& observer);
+
+}  // namespace dustsim

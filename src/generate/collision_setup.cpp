@@ -1,0 +1,164 @@
+#include "generate/collision_setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "core/error.hpp"
+#include "core/random.hpp"
+#include "core/validate.hpp"
+#include "generate/cluster_growth.hpp"
+#include "io/grain_file.hpp"
+
+namespace dustsim {
+
+void CollisionSpec::validate() const {
+  if (cluster_a.empty() != cluster_b.empty())
+    throw InputError(cluster_a.empty() ? "collision.cluster_a" : "collision.cluster_b", "\"\"",
+                     "give both cluster files or neither");
+  if (cluster_a.empty()) {
+    if (grains < 1 || grains > (1u << 30))
+      throw InputError("collision.grains", std::to_string(grains), "must be in [1, 2^30]");
+    if (!(filling_factor > 0.0 && filling_factor < 0.74))
+      throw InputError("collision.filling_factor", format_value(filling_factor), "must be in (0, 0.74)");
+  }
+  require_positive("collision.speed", speed, "m/s");
+  require_in_half_open("collision.impact_parameter", impact_parameter, 0.0, 1.0);
+  require_positive("collision.duration", duration, "s");
+  require_positive("collision.box", box, "m");
+}
+
+CollisionSeeds CollisionSeeds::from(std::uint64_t master) {
+  Random rng(master);
+  return {rng.next(), rng.next(), rng.next()};
+}
+
+Particles grow_cluster_particles(const Material& mat, std::size_t grains, double filling_factor, std::uint64_t seed,
+                                 int* cap_used) {
+  GrowthSpec g;
+  g.grains = grains;
+  g.seed = seed;
+  g.grain_radius = mat.grain_radius;
+  g.contact_distance = 2.0 * mat.grain_radius - derive(mat).equilibrium_overlap;
+  const CalibratedCluster c = grow_cluster_to_filling_factor(g, filling_factor);
+  if (cap_used) *cap_used = c.max_probe_count;
+  Particles p;
+  p.reserve(grains);
+  for (const Vec3& x : c.cluster.positions) p.add(x, {}, mat.grain_radius, mat.density, 0);
+  return p;
+}
+
+double separation_for_contact(const Particles& a, const Particles& b, double gap) {
+  // Bin b's grains by (y, z) in cells no smaller than the largest contact
+  // distance, then for each grain of a the pairs that can touch when slid along x.
+  double rmax = 0;
+  for (double r : a.radius) rmax = std::max(rmax, r);
+  for (double r : b.radius) rmax = std::max(rmax, r);
+  const double cell = 2.0 * rmax + gap;
+  auto key = [&](double y, double z) {
+    return (static_cast<std::int64_t>(std::floor(y / cell)) << 32) ^ (static_cast<std::int64_t>(std::floor(z / cell)) & 0xffffffff);
+  };
+  std::unordered_map<std::int64_t, std::vector<std::uint32_t>> bins;
+  for (std::uint32_t j = 0; j < b.size(); ++j) bins[key(b.position[j].y, b.position[j].z)].push_back(j);
+  double shift = -1e300;  // the largest shift any laterally overlapping pair needs
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Vec3& xa = a.position[i];
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dz = -1; dz <= 1; ++dz) {
+        const auto it = bins.find(key(xa.y + dy * cell, xa.z + dz * cell));
+        if (it == bins.end()) continue;
+        for (std::uint32_t j : it->second) {
+          const double reach = a.radius[i] + b.radius[j] + gap;
+          const double lateral2 = std::pow(xa.y - b.position[j].y, 2) + std::pow(xa.z - b.position[j].z, 2);
+          if (lateral2 >= reach * reach) continue;
+          // b's grain must sit at x >= xa.x + sqrt(reach^2 - lateral^2).
+          shift = std::max(shift, xa.x - b.position[j].x + std::sqrt(reach * reach - lateral2));
+        }
+      }
+  }
+  if (shift > -1e300) return shift;
+  // No grain of b can ever meet one of a (the clusters pass each other): place b
+  // just beyond a's extent in x.
+  double a_max = -1e300, b_min = 1e300;
+  for (std::size_t i = 0; i < a.size(); ++i) a_max = std::max(a_max, a.position[i].x + a.radius[i]);
+  for (std::size_t j = 0; j < b.size(); ++j) b_min = std::min(b_min, b.position[j].x - b.radius[j]);
+  return a_max - b_min + gap;
+}
+
+namespace {
+
+Particles load_cluster(const Material& mat, const std::string& path) {
+  GrainFile f = read_grain_file(path);
+  // Recentre on the centre of mass, at rest, with this material's density.
+  Particles p;
+  Vec3 com;
+  double mass = 0;
+  for (std::size_t i = 0; i < f.particles.size(); ++i) {
+    com += f.particles.mass[i] * f.particles.position[i];
+    mass += f.particles.mass[i];
+  }
+  com = com / mass;
+  for (std::size_t i = 0; i < f.particles.size(); ++i)
+    p.add(f.particles.position[i] - com, {}, f.particles.radius[i], mat.density, 0);
+  return p;
+}
+
+}  // namespace
+
+CollisionSetup set_up_collision(const Material& mat, const CollisionSpec& spec) {
+  spec.validate();
+  CollisionSetup s;
+  s.box = Box{spec.box};
+  s.seeds = CollisionSeeds::from(spec.seed);
+  std::array<Particles, 2> cl;
+  if (spec.cluster_a.empty()) {
+    cl[0] = grow_cluster_particles(mat, spec.grains, spec.filling_factor, s.seeds.cluster_a, &s.clusters[0].max_probe_count);
+    cl[1] = grow_cluster_particles(mat, spec.grains, spec.filling_factor, s.seeds.cluster_b, &s.clusters[1].max_probe_count);
+    s.clusters[0].source = s.clusters[1].source = "grown";
+  } else {
+    cl[0] = load_cluster(mat, spec.cluster_a);
+    cl[1] = load_cluster(mat, spec.cluster_b);
+    s.clusters[0].source = spec.cluster_a;
+    s.clusters[1].source = spec.cluster_b;
+  }
+  const Box free_space{1.0};  // far larger than a cluster: no images
+  for (int k = 0; k < 2; ++k) s.clusters[k].structure = measure_structure(cl[k].position, cl[k].radius, free_space);
+  s.cluster_radius = 0.5 * (s.clusters[0].structure.radius + s.clusters[1].structure.radius);
+  s.impact_offset = spec.impact_parameter * s.cluster_radius;
+
+  // Random rotations about the centres of mass (at the origin), then the offset in y.
+  Random rng(s.seeds.rotation);
+  for (int k = 0; k < 2; ++k) {
+    const Mat3 rot = rng.rotation();
+    const double y = (k == 0 ? 0.5 : -0.5) * s.impact_offset;
+    for (Vec3& x : cl[k].position) x = rot * x + Vec3{0, y, 0};
+  }
+  // Just out of contact: a gap of 1 % of a grain radius between the nearest surfaces.
+  const double gap = 0.01 * mat.grain_radius;
+  const double shift = separation_for_contact(cl[0], cl[1], gap);
+  const double extent = 2.0 * (s.clusters[0].structure.radius + s.clusters[1].structure.radius) + shift;
+  if (extent >= spec.box)
+    throw InputError("collision.box", format_value(spec.box),
+                     "must be larger than the two clusters side by side (" + format_value(extent) + " m)");
+
+  // Both clusters have equal mass only if their grains match; the centre-of-mass
+  // frame in general: v_a = +v m_b/(m_a + m_b), v_b = -v m_a/(m_a + m_b).
+  double mass[2] = {0, 0};
+  for (int k = 0; k < 2; ++k)
+    for (double m : cl[k].mass) mass[k] += m;
+  const double va = spec.speed * mass[1] / (mass[0] + mass[1]);
+  const double vb = -spec.speed * mass[0] / (mass[0] + mass[1]);
+  // Cluster a on the left, b shifted right; the pair's centre of mass at the box centre.
+  const double xa = -shift * mass[1] / (mass[0] + mass[1]);
+  const Vec3 centre{spec.box / 2, spec.box / 2, spec.box / 2};
+  s.particles.reserve(cl[0].size() + cl[1].size());
+  for (int k = 0; k < 2; ++k) {
+    const Vec3 offset = centre + Vec3{k == 0 ? xa : xa + shift, 0, 0};
+    const Vec3 v{k == 0 ? va : vb, 0, 0};
+    for (std::size_t i = 0; i < cl[k].size(); ++i)
+      s.particles.add(cl[k].position[i] + offset, v, cl[k].radius[i], mat.density, static_cast<std::uint8_t>(k));
+  }
+  return s;
+}
+
+}  // namespace dustsim

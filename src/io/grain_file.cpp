@@ -1,0 +1,108 @@
+#include "io/grain_file.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <vector>
+
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+
+namespace dustsim {
+
+namespace {
+
+constexpr const char* kMagic = "# dustsim-grains ";
+constexpr const char* kColumns = "# columns: id origin radius x y z vx vy vz wx wy wz";
+constexpr int kColumnCount = 12;
+
+[[noreturn]] void fail(const std::string& path, std::size_t line, const std::string& what) {
+  throw InputError("grain file " + path, fmt::format("line {}", line), what);
+}
+
+}  // namespace
+
+void write_grain_file(const std::string& path, nlohmann::json metadata, const Particles& p) {
+  metadata["n"] = p.size();
+  metadata["version"] = kGrainFileVersion;
+  if (!metadata.contains("density")) throw std::logic_error("grain file metadata needs a density");
+  write_file_atomically(path, [&](std::ostream& out) {
+    out << kMagic << kGrainFileVersion << "\n# " << metadata.dump() << "\n" << kColumns << "\n";
+    std::string row;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      row.clear();
+      fmt::format_to(std::back_inserter(row), "{} {} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n",
+                     p.id[i], static_cast<int>(p.origin[i]), p.radius[i], p.position[i].x, p.position[i].y,
+                     p.position[i].z, p.velocity[i].x, p.velocity[i].y, p.velocity[i].z, p.spin[i].x, p.spin[i].y,
+                     p.spin[i].z);
+      out << row;
+    }
+  });
+}
+
+GrainFile read_grain_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("grain file", path, "cannot be opened");
+  std::string line;
+  if (!std::getline(in, line) || line.rfind(kMagic, 0) != 0)
+    fail(path, 1, "not a dustsim grain file (expected '# dustsim-grains 1')");
+  const std::string version = line.substr(std::string(kMagic).size());
+  if (version != std::to_string(kGrainFileVersion))
+    fail(path, 1, "version " + version + " is not supported (this dustsim reads version 1)");
+
+  GrainFile file;
+  if (!std::getline(in, line) || line.rfind("# ", 0) != 0) fail(path, 2, "missing the metadata line");
+  try {
+    file.metadata = nlohmann::json::parse(line.substr(2));
+  } catch (const nlohmann::json::exception& e) {
+    fail(path, 2, std::string("metadata is not valid JSON: ") + e.what());
+  }
+  if (!file.metadata.is_object()) fail(path, 2, "metadata must be a JSON object");
+  for (const char* key : {"n", "density", "kind"})
+    if (!file.metadata.contains(key)) fail(path, 2, std::string("metadata lacks \"") + key + "\"");
+  if (!file.metadata["n"].is_number_unsigned()) fail(path, 2, "\"n\" must be a non-negative integer");
+  if (!file.metadata["density"].is_number() || !(file.metadata["density"].get<double>() > 0))
+    fail(path, 2, "\"density\" must be a positive number");
+  const auto n = file.metadata["n"].get<std::size_t>();
+  const double density = file.metadata["density"].get<double>();
+  if (!std::getline(in, line) || line != kColumns) fail(path, 3, std::string("expected '") + kColumns + "'");
+  if (n > (std::size_t{1} << 31)) fail(path, 2, "\"n\" is implausibly large");
+
+  file.particles.reserve(n);
+  std::vector<char> seen(n, 0);
+  std::size_t line_no = 3;
+  double v[kColumnCount];
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty()) continue;
+    if (file.particles.size() == n) fail(path, line_no, fmt::format("more rows than n = {}", n));
+    const char* s = line.c_str();
+    for (int c = 0; c < kColumnCount; ++c) {
+      char* end = nullptr;
+      v[c] = std::strtod(s, &end);
+      if (end == s) fail(path, line_no, fmt::format("expected {} numbers, found {}", kColumnCount, c));
+      if (!std::isfinite(v[c])) fail(path, line_no, fmt::format("column {} is not finite", c + 1));
+      s = end;
+    }
+    while (*s == ' ' || *s == '\t' || *s == '\r') ++s;
+    if (*s != '\0') fail(path, line_no, "unexpected text after the 12 columns");
+    if (v[0] < 0 || v[0] >= static_cast<double>(n) || v[0] != std::floor(v[0]))
+      fail(path, line_no, fmt::format("id {} must be an integer in [0, n)", v[0]));
+    const auto id = static_cast<std::size_t>(v[0]);
+    if (seen[id]) fail(path, line_no, fmt::format("duplicate id {}", id));
+    seen[id] = 1;
+    if (v[1] < 0 || v[1] > 255 || v[1] != std::floor(v[1]))
+      fail(path, line_no, "origin must be an integer in [0, 255]");
+    if (!(v[2] > 0)) fail(path, line_no, "radius must be positive");
+    const std::size_t i = file.particles.add({v[3], v[4], v[5]}, {v[6], v[7], v[8]}, v[2], density,
+                                             static_cast<std::uint8_t>(v[1]), {v[9], v[10], v[11]});
+    file.particles.id[i] = static_cast<std::uint32_t>(id);
+  }
+  if (file.particles.size() != n)
+    fail(path, line_no, fmt::format("the file ends after {} of n = {} grains (truncated?)", file.particles.size(), n));
+  return file;
+}
+
+}  // namespace dustsim

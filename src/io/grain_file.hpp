@@ -1,0 +1,36 @@
+#pragma once
+// The grain file: clusters and simulation states, one text format, versioned.
+//
+//   # dustsim-grains 1
+//   # {"kind": "cluster", "n": 7200, "density": 2000, ...}     (one line of JSON)
+//   # columns: id origin radius x y z vx vy vz wx wy wz
+//   0 0 7.6e-07 1.2e-06 ...                                     (n rows)
+//
+// Units SI; numbers printed with 17 significant digits, so reading a file back
+// gives the same bits. Mass and moment of inertia follow from radius and density.
+// "kind" is "cluster" (a grown cluster, centred, at rest) or "state" (a snapshot
+// of a run: also "time", "step", "box"). Further metadata keys are kept.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/particles.hpp"
+
+namespace dustsim {
+
+inline constexpr int kGrainFileVersion = 1;
+
+struct GrainFile {
+  nlohmann::json metadata;  // at least "kind", "n", "density"
+  Particles particles;
+};
+
+// Writes atomically; metadata "n" and "version" are set from the data.
+void write_grain_file(const std::string& path, nlohmann::json metadata, const Particles& particles);
+
+// Throws InputError naming the file, the line and the problem for anything
+// malformed: wrong magic or version, bad JSON, a row with too few or
+// non-finite numbers, a count that disagrees with "n", duplicate ids.
+GrainFile read_grain_file(const std::string& path);
+
+}  // namespace dustsim
