@@ -1,19 +1,20 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds dustsim, and runs the main job.
-# Usage: scripts/main-job.sh [output folder, default runs/main]
+# Installs what is missing, builds dustsim, and runs the main job: a collision of
+# two porous clusters of 1000 grains at 5 m/s with the embedded defaults
+# (about a minute on two cores), then plots its time series.
+# Usage: scripts/main-job.sh [run folder, default runs/main] [extra dustsim collide options]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 cmake --preset release
 cmake --build --preset release
 out="${1:-runs/main}"
-mkdir -p "$out"
+shift || true
 bin=build/release/dustsim
-# The material's derived constants, a binary collision and the dimer break-up threshold.
-"$bin" material --json > "$out/material.json.tmp" && mv "$out/material.json.tmp" "$out/material.json"
-"$bin" pair --v 1 --no-adhesion --json > "$out/pair.json.tmp" && mv "$out/pair.json.tmp" "$out/pair.json"
-"$bin" vfrag --json > "$out/vfrag.json.tmp" && mv "$out/vfrag.json.tmp" "$out/vfrag.json"
-"$bin" material
-"$bin" pair --v 1 --no-adhesion
-"$bin" vfrag
-echo "results in $out/"
+"$bin" collide --out "$out" "$@"
+# Debian's python3 carries matplotlib; a python3 earlier on PATH may not.
+python=/usr/bin/python3
+[ -x "$python" ] || python=python3
+"$python" scripts/plot_timeseries.py "$out/timeseries.csv" "$out/timeseries.png" \
+  --title "dustsim collide: energies and contacts"
+echo "results: $out/results.json, pictures: $out/final.png $out/final-filling.png, plot: $out/timeseries.png"

@@ -8,9 +8,14 @@ add_executable(dustsim_tests
   unit/test_neighbor.cpp
   unit/test_config.cpp
   unit/test_render.cpp
+  unit/test_random.cpp
+  unit/test_analysis.cpp
+  unit/test_cluster_growth.cpp
+  unit/test_grain_file.cpp
   physics/test_two_grain.cpp
   physics/test_conservation.cpp
   physics/test_invariance.cpp
+  physics/test_collision.cpp
 )
 target_include_directories(dustsim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dustsim_tests PRIVATE dustsim_core GTest::gtest_main dustsim_warnings)

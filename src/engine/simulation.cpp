@@ -17,6 +17,7 @@ PairInertia pair_inertia(const Particles& p, std::size_t i, std::size_t j) {
 
 Simulation::Simulation(Particles particles, Box box, ContactModel model, SimulationSettings settings)
     : particles_(std::move(particles)), box_(box), model_(model), settings_(settings), neighbors_(settings.skin) {
+  if (settings_.threads <= 0) settings_.threads = omp_get_max_threads();
   refresh();
 }
 

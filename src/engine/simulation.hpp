@@ -27,7 +27,7 @@ struct Energies {
 struct SimulationSettings {
   double time_step = 50e-12;  // dt [s]
   double skin = 0.2e-6;       // Verlet skin [m]
-  int threads = 1;            // OpenMP threads for forces and integration
+  int threads = 1;            // OpenMP threads for forces and integration; 0: all available cores
 };
 
 class Simulation {
@@ -48,6 +48,7 @@ class Simulation {
   const ContactModel& model() const { return model_; }
   const VerletList& neighbors() const { return neighbors_; }
   double time_step() const { return settings_.time_step; }
+  int threads() const { return settings_.threads; }
   double time() const { return static_cast<double>(steps_) * settings_.time_step; }
   std::uint64_t steps() const { return steps_; }
   // Contacts (overlapping pairs) found by the last force evaluation.

@@ -168,6 +168,7 @@ nlohmann::json run_collision_job(const Config& config, const JobOptions& options
   result["steps"] = sim.steps();
   result["time"] = sim.time();
   result["neighbor_builds"] = sim.neighbors().builds();
+  result["threads"] = sim.threads();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   result["wall_seconds"] = wall;
   result["setup_seconds"] = setup_seconds;

@@ -20,7 +20,7 @@ struct CollisionSpec {
   double filling_factor = 0.205;    // target mean local filling factor (alias phi)
   double speed = 5.0;               // relative speed v [m/s] (alias v)
   double impact_parameter = 0.0;    // b / R, in [0, 1) (alias b)
-  double duration = 5e-6;           // simulated time t_end [s] (alias t_end)
+  double duration = 1.5e-5;         // simulated time t_end [s] (alias t_end); the reference study: 1e-4
   std::uint64_t seed = 1;           // master seed: cluster and rotation seeds derive from it (alias seed)
   double box = 5e-4;                // periodic box side [m] (alias box)
   std::string cluster_a, cluster_b; // cluster files to use instead of growing (both or neither)

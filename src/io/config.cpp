@@ -53,8 +53,8 @@ void read_engine(StrictTable t, SimulationSettings& s) {
   t.read("skin", s.skin);
   long long threads = s.threads;
   t.read("threads", threads);
-  if (threads < 1 || threads > 1024)
-    throw InputError("engine.threads", std::to_string(threads), "must be in [1, 1024]");
+  if (threads < 0 || threads > 1024)
+    throw InputError("engine.threads", std::to_string(threads), "must be in [0, 1024] (0: all cores)");
   s.threads = static_cast<int>(threads);
   t.finish();
 }

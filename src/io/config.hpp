@@ -30,7 +30,7 @@ struct OutputSpec {
 struct Config {
   Material material;
   ModelSettings model;
-  SimulationSettings engine;
+  SimulationSettings engine{50e-12, 0.2e-6, 0};  // collisions use all cores unless told
   CollisionSpec collision;
   OutputSpec output;
 };

@@ -1,0 +1,146 @@
+// Fragments, filling factors and outcome numbers on hand-built configurations
+// with known answers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "analysis/filling_factor.hpp"
+#include "analysis/fragments.hpp"
+#include "analysis/outcome.hpp"
+
+namespace dustsim {
+namespace {
+
+constexpr double R = 0.76e-6;
+constexpr double kTouch = 1.99 * R;  // centre distance of touching grains (overlapping)
+const Box kBox{1e-4};
+
+Particles grains(const std::vector<Vec3>& at, const std::vector<int>& origin = {}) {
+  Particles p;
+  for (std::size_t i = 0; i < at.size(); ++i)
+    p.add(at[i], {}, R, 2000, origin.empty() ? 0 : static_cast<std::uint8_t>(origin[i]));
+  return p;
+}
+
+TEST(Fragments, ChainPairAndSingleton) {
+  const Vec3 o{5e-5, 5e-5, 5e-5};
+  // 0-1-2 a chain; 3-4 a pair; 5 alone; the chain's ends are 2 x 1.99 R apart (no contact).
+  const Particles p = grains({o, o + Vec3{kTouch, 0, 0}, o + Vec3{2 * kTouch, 0, 0}, o + Vec3{0, 10 * R, 0},
+                              o + Vec3{kTouch, 10 * R, 0}, o + Vec3{0, 0, 10 * R}});
+  const ContactList c = find_contacts(p, kBox);
+  EXPECT_EQ(c.size(), 3u);
+  const Fragments f = find_fragments(p.size(), c);
+  EXPECT_EQ(f.sizes, (std::vector<std::size_t>{3, 2, 1}));
+  EXPECT_EQ(f.label, (std::vector<std::uint32_t>{0, 0, 0, 1, 1, 2}));
+  const auto m = f.members();
+  EXPECT_EQ(m[1], (std::vector<std::uint32_t>{3, 4}));
+}
+
+TEST(Fragments, ContactAcrossThePeriodicBoundaryJoins) {
+  const Particles p = grains({{0.2 * R, 3e-5, 3e-5}, {kBox.side - 1.79 * R, 3e-5, 3e-5}});
+  EXPECT_EQ(find_fragments(2, find_contacts(p, kBox)).sizes, (std::vector<std::size_t>{2}));
+}
+
+TEST(Fragments, EqualSizesNumberedByFirstGrain) {
+  const Vec3 o{5e-5, 5e-5, 5e-5};
+  const Particles p = grains({o, o + Vec3{0, 20 * R, 0}, o + Vec3{kTouch, 20 * R, 0}, o + Vec3{kTouch, 0, 0}});
+  const Fragments f = find_fragments(p.size(), find_contacts(p, kBox));
+  EXPECT_EQ(f.label, (std::vector<std::uint32_t>{0, 1, 1, 0}));
+}
+
+TEST(FillingFactor, CountsCentresWithinFiveRadii) {
+  const Vec3 o{5e-5, 5e-5, 5e-5};
+  // Grain 0 with three grains at 3 R, one just inside 5 R and one just outside.
+  const Particles p = grains({o, o + Vec3{3 * R, 0, 0}, o + Vec3{0, 3 * R, 0}, o + Vec3{0, 0, 3 * R},
+                              o + Vec3{-4.99 * R, 0, 0}, o + Vec3{0, -5.01 * R, 0}});
+  const std::vector<double> phi = local_filling_factors(p.position, p.radius, kBox);
+  EXPECT_NEAR(phi[0], 5.0 / 125.0, 1e-15);  // itself + 4 centres inside
+  // Grain 5: grain 0 is 5.01 R away, just outside its probe; only itself counts.
+  EXPECT_NEAR(phi[5], 1.0 / 125.0, 1e-15);
+  // Members restrict the count.
+  const std::vector<double> sub = local_filling_factors(p.position, p.radius, kBox, {0, 1});
+  EXPECT_NEAR(sub[0], 2.0 / 125.0, 1e-15);
+}
+
+TEST(FillingFactor, PolydisperseUsesVolumes) {
+  Particles p;
+  const Vec3 o{5e-5, 5e-5, 5e-5};
+  p.add(o, {}, R, 2000);
+  p.add(o + Vec3{3 * R, 0, 0}, {}, 0.5 * R, 2000);
+  const std::vector<double> phi = local_filling_factors(p.position, p.radius, kBox);
+  EXPECT_NEAR(phi[0], (1.0 + 0.125) / 125.0, 1e-15);
+  // The small grain's probe is 2.5 R: the big grain's centre at 3 R is outside.
+  EXPECT_NEAR(phi[1], 1.0 / 125.0, 1e-15);
+}
+
+TEST(ClusterStructure, TwoTouchingGrains) {
+  const Vec3 o{5e-5, 5e-5, 5e-5};
+  const Particles p = grains({o, o + Vec3{kTouch, 0, 0}});
+  const ClusterStructure s = measure_structure(p.position, p.radius, kBox);
+  EXPECT_EQ(s.contacts, 1u);
+  EXPECT_NEAR(s.radius, kTouch / 2 + R, 1e-18);
+  EXPECT_NEAR(s.radius_of_gyration, kTouch / 2, 1e-18);
+  EXPECT_NEAR(s.filling_factor_global, 2 * R * R * R / std::pow(kTouch / 2 + R, 3), 1e-12);
+  EXPECT_NEAR(s.filling_factor, 2.0 / 125.0, 1e-15);
+  EXPECT_NEAR(s.centre.x, o.x + kTouch / 2, 1e-18);
+}
+
+TEST(ClusterStructure, UnwrapsAcrossTheBoundary) {
+  const Particles p = grains({{0.2 * R, 3e-5, 3e-5}, {kBox.side - 1.79 * R, 3e-5, 3e-5}});
+  const ClusterStructure s = measure_structure(p.position, p.radius, kBox);
+  EXPECT_NEAR(s.radius_of_gyration, 0.995 * R, 1e-15);
+}
+
+TEST(Outcome, DestructionAsymmetryAndMixing) {
+  // A 6-grain chain (4 from cluster A, 2 from B), a 3-grain chain from B, and one loose B grain.
+  std::vector<Vec3> at;
+  std::vector<int> origin;
+  const Vec3 o{5e-5, 5e-5, 5e-5};
+  for (int k = 0; k < 6; ++k) {
+    at.push_back(o + Vec3{k * kTouch, 0, 0});
+    origin.push_back(k < 4 ? 0 : 1);
+  }
+  for (int k = 0; k < 3; ++k) {
+    at.push_back(o + Vec3{k * kTouch, 20 * R, 0});
+    origin.push_back(1);
+  }
+  at.push_back(o + Vec3{0, 0, 20 * R});
+  origin.push_back(1);
+  const Particles p = grains(at, origin);
+  const CollisionOutcome out = analyze_outcome(p, kBox, find_contacts(p, kBox));
+  EXPECT_EQ(out.n1, 6u);
+  EXPECT_EQ(out.n2, 3u);
+  EXPECT_NEAR(out.destruction, 1.0 - 9.0 / 10.0, 1e-15);  // N_s = 1 - (N1 + N2) / 2N, 2N = 10
+  EXPECT_NEAR(out.asymmetry, 3.0 / 10.0, 1e-15);           // X = (N1 - N2) / 2N
+  EXPECT_EQ(out.outcome, "sticking");                        // X > 0.15
+  EXPECT_EQ(out.fragment_sizes, (std::vector<std::size_t>{6, 3, 1}));
+  // Fragments of 10 grains or fewer are pooled: all three here.
+  EXPECT_TRUE(out.large_fragments.empty());
+  EXPECT_EQ(out.small_fragment_grains_from, (std::vector<std::size_t>{4, 6}));
+  EXPECT_EQ(out.contacts, 7u);
+}
+
+TEST(Outcome, LargeFragmentGetsTemperatureAndMixing) {
+  std::vector<Vec3> at;
+  std::vector<int> origin;
+  const Vec3 o{5e-5, 5e-5, 5e-5};
+  for (int k = 0; k < 12; ++k) {
+    at.push_back(o + Vec3{k * kTouch, 0, 0});
+    origin.push_back(k % 3 == 0 ? 1 : 0);
+  }
+  Particles p = grains(at, origin);
+  // Alternate velocities +-u along y about a drift w along x: T_g = <|v - V|^2>/3 = u^2/3.
+  const double u = 0.3, w = 2.0;
+  for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] = {w, i % 2 ? u : -u, 0};
+  const CollisionOutcome out = analyze_outcome(p, kBox, find_contacts(p, kBox));
+  ASSERT_EQ(out.large_fragments.size(), 1u);
+  const FragmentSummary& f = out.large_fragments[0];
+  EXPECT_EQ(f.grains_from, (std::vector<std::size_t>{8, 4}));
+  EXPECT_NEAR(f.velocity.x, w, 1e-12);
+  EXPECT_NEAR(f.velocity.y, 0.0, 1e-12);
+  EXPECT_NEAR(f.granular_temperature, u * u / 3.0, 1e-12);
+  EXPECT_EQ(out.outcome, "sticking");  // X = (12 - 0) / 12 = 1
+}
+
+}  // namespace
+}  // namespace dustsim
