@@ -18,9 +18,12 @@ add_executable(dustsim_tests
   physics/test_collision.cpp
 )
 target_include_directories(dustsim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# Where the tests find the example files of the repository.
+target_compile_definitions(dustsim_tests PRIVATE DUSTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(dustsim_tests PRIVATE dustsim_core GTest::gtest_main dustsim_warnings)
 gtest_discover_tests(dustsim_tests DISCOVERY_TIMEOUT 60)
 
 # The command line itself: exit codes and JSON keys.
 add_test(NAME cli COMMAND ${CMAKE_COMMAND} -DDUSTSIM=$<TARGET_FILE:dustsim>
+         -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-work -DSOURCE=${PROJECT_SOURCE_DIR}
          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.cmake)

@@ -35,12 +35,19 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 }  // namespace
 
 std::string nearest_key(const std::string& key, const std::vector<std::string>& candidates) {
+  // Smallest edit distance; ties go to the longest common prefix (sped -> speed, not seed).
+  auto common_prefix = [&](const std::string& c) {
+    std::size_t n = 0;
+    while (n < key.size() && n < c.size() && key[n] == c[n]) ++n;
+    return n;
+  };
   std::string best;
-  std::size_t best_d = std::max<std::size_t>(3, key.size() / 3) + 1;
+  std::size_t best_d = std::max<std::size_t>(3, key.size() / 3) + 1, best_prefix = 0;
   for (const auto& c : candidates) {
-    const std::size_t d = edit_distance(key, c);
-    if (d < best_d) {
+    const std::size_t d = edit_distance(key, c), prefix = common_prefix(c);
+    if (d < best_d || (d == best_d && prefix > best_prefix)) {
       best_d = d;
+      best_prefix = prefix;
       best = c;
     }
   }

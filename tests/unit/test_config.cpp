@@ -60,6 +60,32 @@ TEST(Config, WrongTypesAndRangesNameTheKey) {
   EXPECT_NE(error_of("material = 3\n").find("must be a table"), std::string::npos);
 }
 
+TEST(Config, ExampleFileListsEveryKeyWithItsDefault) {
+  // examples/config.toml documents every key: it must parse, and give the defaults.
+  const Config file = load_config(std::string(DUSTSIM_SOURCE_DIR) + "/examples/config.toml", {});
+  EXPECT_EQ(to_json(file), to_json(from_string("")));
+}
+
+TEST(Config, CollisionAliases) {
+  const Config c = from_string("", {"n=300", "phi=0.3", "v=12.5", "b=0.4", "t_end=2e-6", "seed=9", "threads=2", "box=1e-3"});
+  EXPECT_EQ(c.collision.grains, 300u);
+  EXPECT_DOUBLE_EQ(c.collision.filling_factor, 0.3);
+  EXPECT_DOUBLE_EQ(c.collision.speed, 12.5);
+  EXPECT_DOUBLE_EQ(c.collision.impact_parameter, 0.4);
+  EXPECT_DOUBLE_EQ(c.collision.duration, 2e-6);
+  EXPECT_EQ(c.collision.seed, 9u);
+  EXPECT_EQ(c.engine.threads, 2);
+  EXPECT_DOUBLE_EQ(c.collision.box, 1e-3);
+  EXPECT_NE(error_of("", {"b=1.2"}).find("collision.impact_parameter = 1.2: must be in [0, 1)"), std::string::npos);
+  EXPECT_NE(error_of("", {"phi=0.9"}).find("collision.filling_factor = 0.9"), std::string::npos);
+  EXPECT_NE(error_of("", {"n=0"}).find("collision.grains = 0"), std::string::npos);
+  EXPECT_NE(error_of("", {"threads=-1"}).find("engine.threads = -1"), std::string::npos);
+  EXPECT_NE(error_of("", {"n=2.5"}).find("must be an integer"), std::string::npos);
+  EXPECT_NE(error_of("", {"collision.cluster_a=\"a.grains\""}).find("give both cluster files or neither"),
+            std::string::npos);
+  EXPECT_NE(error_of("", {"output.snapshot_times=3"}).find("must be an array"), std::string::npos);
+}
+
 TEST(Config, UnreadableFileIsAnInputError) {
   EXPECT_THROW(load_config(std::string("no-such-folder/dustsim.toml"), {}), InputError);
 }
