@@ -7,6 +7,10 @@ add_executable(dustsim
   cmd_grow.cpp
   cmd_collide.cpp
   cmd_analyze.cpp
+  cmd_run.cpp
+  cmd_sweep.cpp
   progress.cpp
 )
 target_link_libraries(dustsim PRIVATE dustsim_core CLI11::CLI11 dustsim_warnings)
+# The figure scripts are found in the source tree the binary was built from.
+target_compile_definitions(dustsim PRIVATE DUSTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

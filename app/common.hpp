@@ -30,5 +30,8 @@ void register_vfrag(CLI::App& app);
 void register_grow(CLI::App& app);
 void register_collide(CLI::App& app);
 void register_analyze(CLI::App& app);
+void register_run(CLI::App& app);
+void register_sweep(CLI::App& app);
+void register_report(CLI::App& app);
 
 }  // namespace dustsim::cli

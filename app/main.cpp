@@ -17,6 +17,9 @@ int main(int argc, char** argv) {
   dustsim::cli::register_grow(app);
   dustsim::cli::register_collide(app);
   dustsim::cli::register_analyze(app);
+  dustsim::cli::register_run(app);
+  dustsim::cli::register_sweep(app);
+  dustsim::cli::register_report(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

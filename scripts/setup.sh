@@ -15,6 +15,7 @@ packages=(
   libpng-dev                                     # PNG pictures
   libomp-dev                                     # OpenMP runtime for clang builds
   python3 python3-numpy python3-matplotlib       # plots (scripts/)
+  openmpi-bin                                    # mpirun for distributed sweeps (tested)
 )
 
 missing=()

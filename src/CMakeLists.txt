@@ -14,6 +14,9 @@ add_library(dustsim_core STATIC
   analysis/filling_factor.cpp
   analysis/fragments.cpp
   analysis/outcome.cpp
+  sweep/study.cpp
+  sweep/sweep_runner.cpp
+  sweep/report.cpp
   io/strict_table.cpp
   io/config.cpp
   io/json_report.cpp
@@ -26,5 +29,5 @@ add_library(dustsim_core STATIC
 )
 target_include_directories(dustsim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(dustsim_core
-  PUBLIC fmt::fmt PNG::PNG nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX
+  PUBLIC fmt::fmt PNG::PNG nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX Threads::Threads
   PRIVATE dustsim_warnings)

@@ -27,3 +27,12 @@ gtest_discover_tests(dustsim_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli COMMAND ${CMAKE_COMMAND} -DDUSTSIM=$<TARGET_FILE:dustsim>
          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-work -DSOURCE=${PROJECT_SOURCE_DIR}
          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.cmake)
+
+# Sweeps end to end: report, kill and resume, array tasks, MPI ranks.
+add_test(NAME sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep/sweep_test.sh $<TARGET_FILE:dustsim>
+         ${CMAKE_CURRENT_BINARY_DIR}/sweep-work ${PROJECT_SOURCE_DIR})
+# The figure scripts on synthetic tables.
+find_program(DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(DEBIAN_PYTHON)
+  add_test(NAME figures COMMAND ${DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/figures/test_make_figures.py)
+endif()

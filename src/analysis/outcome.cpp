@@ -59,7 +59,12 @@ CollisionOutcome analyze_outcome(const Particles& p, const Box& box, const Conta
     s.radius_of_gyration = st.radius_of_gyration;
     out.large_fragments.push_back(std::move(s));
   }
-  if (!out.large_fragments.empty()) out.filling_factor = out.large_fragments[0].filling_factor;
+  // The largest fragment's filling factor, whatever its size (after a total
+  // disruption it may be a handful of grains).
+  if (!members.empty())
+    out.filling_factor = members[0].size() > kLargeFragment
+                             ? out.large_fragments[0].filling_factor
+                             : measure_structure(p.position, p.radius, box, members[0]).filling_factor;
   return out;
 }
 

@@ -30,7 +30,7 @@ struct CollisionOutcome {
   double destruction = 0.0;        // N_s = 1 - (N1 + N2) / (2N)
   double asymmetry = 0.0;          // X = (N1 - N2) / (2N)
   std::string outcome;             // "sticking" if X > 0.15, else "fragmentation"
-  double filling_factor = 0.0;     // of the largest fragment
+  double filling_factor = 0.0;     // mean local filling factor of the largest fragment (any size)
   std::vector<std::size_t> fragment_sizes;      // descending
   std::vector<FragmentSummary> large_fragments; // every fragment over kLargeFragment grains
   std::size_t small_fragments = 0;               // fragments of kLargeFragment grains or fewer

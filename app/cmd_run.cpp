@@ -1,0 +1,65 @@
+// `dustsim run`: advance a saved state by a number of steps (benchmarks,
+// continuing a run with other settings).
+#include <fmt/format.h>
+
+#include <chrono>
+
+#include "common.hpp"
+#include "core/error.hpp"
+#include "io/grain_file.hpp"
+#include "io/json_report.hpp"
+
+namespace dustsim::cli {
+
+void register_run(CLI::App& app) {
+  struct Options {
+    CommonOptions common;
+    std::string state, out;
+    long long steps = 1000;
+  };
+  auto opts = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("run", "Advance a saved state by some steps and report the speed");
+  add_common_options(*cmd, opts->common);
+  cmd->add_option("STATE", opts->state, "A state grain file (e.g. runs/<run>/initial.grains)")->required();
+  cmd->add_option("--steps", opts->steps, "Number of time steps")->capture_default_str();
+  cmd->add_option("--out", opts->out, "Write the state after the run to this grain file");
+  cmd->callback([opts] {
+    if (opts->steps < 0) throw InputError("--steps", std::to_string(opts->steps), "must be >= 0");
+    const Config c = load(opts->common);
+    GrainFile f = read_grain_file(opts->state);
+    const double box = f.metadata.value("box", 0.0);
+    if (!(box > 0)) throw InputError("grain file " + opts->state, "box", "a state file needs a positive \"box\"");
+    SimulationSettings engine = c.engine;
+    engine.time_step = c.model.time_step;
+    const std::size_t grains = f.particles.size();
+    Simulation sim(std::move(f.particles), Box{box}, ContactModel(c.material, c.model), engine);
+    const std::size_t contacts_before = sim.contact_count();
+    const auto start = std::chrono::steady_clock::now();
+    sim.run(static_cast<std::uint64_t>(opts->steps));
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double rate = seconds > 0 ? static_cast<double>(grains) * static_cast<double>(opts->steps) / seconds : 0.0;
+    if (!opts->out.empty()) {
+      nlohmann::json meta = f.metadata;
+      meta["step"] = f.metadata.value("step", std::uint64_t{0}) + static_cast<std::uint64_t>(opts->steps);
+      meta["time"] = f.metadata.value("time", 0.0) + static_cast<double>(opts->steps) * c.model.time_step;
+      write_grain_file(opts->out, meta, sim.particles());
+    }
+    const nlohmann::json j = {{"grains", grains},
+                              {"steps", opts->steps},
+                              {"threads", sim.threads()},
+                              {"seconds", seconds},
+                              {"grain_steps_per_second", rate},
+                              {"contacts_before", contacts_before},
+                              {"contacts_after", sim.contact_count()},
+                              {"neighbor_builds", sim.neighbors().builds()},
+                              {"code", version_json()}};
+    if (opts->common.json) {
+      print_json(j);
+      return;
+    }
+    fmt::print("{} grains, {} steps, {} threads: {:.3f} s, {:.3g} grain-steps per second, contacts {} -> {}\n", grains,
+               opts->steps, sim.threads(), seconds, rate, contacts_before, sim.contact_count());
+  });
+}
+
+}  // namespace dustsim::cli

@@ -1,0 +1,175 @@
+#include "sweep/study.hpp"
+
+#include <fmt/format.h>
+
+#include <set>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "io/config.hpp"
+#include "io/strict_table.hpp"
+
+namespace dustsim {
+
+namespace {
+
+struct Axis {
+  std::string key;                  // as written in [vary]
+  std::vector<std::string> values;  // TOML text of each value
+  std::vector<nlohmann::json> json; // the same values for the manifest and reports
+};
+
+nlohmann::json json_value(const toml::node& n) {
+  if (n.is_integer()) return *n.value<long long>();
+  if (n.is_floating_point()) return *n.value<double>();
+  if (n.is_boolean()) return *n.value<bool>();
+  if (n.is_string()) return *n.value<std::string>();
+  return nullptr;
+}
+
+std::string toml_text(const toml::node& n) {
+  std::ostringstream s;
+  if (n.is_string()) {
+    s << toml::value<std::string>(*n.value<std::string>());
+  } else {
+    n.visit([&](auto&& v) { s << v; });
+  }
+  return s.str();
+}
+
+// The short label of a value in a job id: numbers as %g, other text sanitised.
+std::string label(const std::string& key, const std::string& text) {
+  std::string name = key.substr(key.rfind('.') + 1);
+  std::string value = text;
+  try {
+    std::size_t used = 0;
+    const double d = std::stod(text, &used);
+    if (used == text.size()) value = fmt::format("{:g}", d);
+  } catch (...) {
+  }
+  std::string out = name + value;
+  for (char& c : out)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+')) c = '-';
+  return out;
+}
+
+std::vector<Axis> read_vary(const toml::table* vary, const std::string& where) {
+  std::vector<Axis> axes;
+  if (!vary) return axes;
+  for (const auto& [k, node] : *vary) {
+    const std::string key(k.str());
+    const toml::array* a = node.as_array();
+    if (!a || a->empty())
+      throw InputError(where + "." + key, toml_text(node), "must be a non-empty array of values, e.g. [1, 2, 5]");
+    Axis axis{key, {}, {}};
+    for (const toml::node& v : *a) {
+      if (v.is_table() || v.is_array()) throw InputError(where + "." + key, toml_text(v), "values must be scalars");
+      axis.values.push_back(toml_text(v));
+      axis.json.push_back(json_value(v));
+    }
+    axes.push_back(std::move(axis));
+  }
+  return axes;
+}
+
+void merge_axes(std::vector<Axis>& axes, const std::vector<Axis>& replacements) {
+  for (const Axis& r : replacements) {
+    bool found = false;
+    for (Axis& a : axes)
+      if (a.key == r.key) {
+        a.values = r.values;
+        a.json = r.json;
+        found = true;
+      }
+    if (!found) axes.push_back(r);
+  }
+}
+
+}  // namespace
+
+nlohmann::json Study::manifest() const {
+  nlohmann::json jobs_json = nlohmann::json::array();
+  for (const StudyJob& j : jobs) jobs_json.push_back({{"id", j.id}, {"overrides", j.overrides}, {"point", j.point}});
+  std::ostringstream as_json, as_toml;
+  as_json << toml::json_formatter{config};
+  as_toml << config;
+  return {{"name", name},
+          {"description", description},
+          {"quick", quick},
+          {"config", nlohmann::json::parse(as_json.str())},
+          {"config_toml", as_toml.str()},
+          {"jobs", jobs_json}};
+}
+
+Study load_study(const std::string& path, bool quick) {
+  const toml::table file = read_toml_file(path);
+  Study s;
+  s.quick = quick;
+  StrictTable root(&file, "");
+  StrictTable head = root.sub("study");
+  s.name = "study";
+  head.read("name", s.name);
+  head.read("description", s.description);
+  long long seeds = 1;
+  head.read("seeds", seeds);
+  if (seeds < 1) throw InputError("study.seeds", std::to_string(seeds), "must be >= 1");
+  head.finish();
+  root.sub("vary");
+  root.sub("config");
+  root.sub("quick");
+  root.finish();
+
+  std::vector<Axis> axes = read_vary(file["vary"].as_table(), "vary");
+  if (const toml::table* c = file["config"].as_table()) s.config = *c;
+  if (quick) {
+    const toml::table* q = file["quick"].as_table();
+    if (!q) throw InputError("--quick", path, "the study file has no [quick] section");
+    StrictTable qt(q, "quick");
+    qt.sub("vary");
+    qt.sub("config");
+    qt.read("seeds", seeds);
+    if (seeds < 1) throw InputError("quick.seeds", std::to_string(seeds), "must be >= 1");
+    qt.finish();
+    merge_axes(axes, read_vary((*q)["vary"].as_table(), "quick.vary"));
+    if (const toml::table* c = (*q)["config"].as_table()) merge_into(s.config, *c);
+  }
+
+  // The cartesian product, last axis fastest, seeds innermost.
+  std::size_t points = 1;
+  for (const Axis& a : axes) points *= a.values.size();
+  std::set<std::string> ids;
+  for (std::size_t p = 0; p < points; ++p) {
+    std::vector<std::size_t> index(axes.size());
+    for (std::size_t a = axes.size(), rest = p; a-- > 0;) {
+      index[a] = rest % axes[a].values.size();
+      rest /= axes[a].values.size();
+    }
+    for (long long seed = 1; seed <= seeds; ++seed) {
+      StudyJob job;
+      for (std::size_t a = 0; a < axes.size(); ++a) {
+        job.overrides.push_back(axes[a].key + "=" + axes[a].values[index[a]]);
+        job.point[axes[a].key] = axes[a].json[index[a]];
+        job.id += label(axes[a].key, axes[a].values[index[a]]) + "_";
+      }
+      job.overrides.push_back(fmt::format("seed={}", seed));
+      job.point["seed"] = seed;
+      job.id += fmt::format("s{}", seed);
+      if (!ids.insert(job.id).second) job.id += fmt::format("-{}", s.jobs.size());
+      s.jobs.push_back(std::move(job));
+    }
+  }
+
+  // Every job's configuration must be valid before any work starts.
+  for (const StudyJob& job : s.jobs) {
+    toml::table t = s.config;
+    merge_into(t, parse_overrides(job.overrides));
+    try {
+      read_config(t);
+    } catch (const InputError& e) {
+      throw InputError(e.key(), e.value(), e.allowed() + " (in study job " + job.id + " of " + path + ")");
+    }
+  }
+  return s;
+}
+
+}  // namespace dustsim

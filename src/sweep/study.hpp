@@ -1,0 +1,41 @@
+#pragma once
+// A study: a grid of collisions over velocity, impact parameter, size, seeds or
+// any other configuration key, described by a TOML file (examples/ringl2012/).
+//
+//   [study]   name, description, seeds (number of master seeds per point, 1..k)
+//   [vary]    key = [values]: the cartesian product; keys are configuration
+//             keys or the --set short names (v, b, n, phi, ...)
+//   [config]  settings shared by every job, laid out like config.toml
+//   [quick]   with --quick, replaces seeds, [quick.vary] entries and
+//             [quick.config] keys: the same study scaled down to minutes
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <toml++/toml.h>
+
+namespace dustsim {
+
+struct StudyJob {
+  std::string id;                      // folder name, e.g. "n7200_v5_b0.3_s2"
+  std::vector<std::string> overrides;  // key=value applied on top of the study's config
+  nlohmann::json point;                // the varied values, by key (and "seed")
+};
+
+struct Study {
+  std::string name;
+  std::string description;
+  bool quick = false;
+  toml::table config;                  // shared settings (config.toml layout)
+  std::vector<StudyJob> jobs;          // in a fixed order
+
+  // The manifest: what a study folder was made for: the jobs, and the shared
+  // settings as JSON ("config") and as TOML text ("config_toml", read by reports).
+  nlohmann::json manifest() const;
+};
+
+// Reads and expands a study file; throws InputError for anything malformed,
+// including unknown keys and values the configuration would reject.
+Study load_study(const std::string& path, bool quick);
+
+}  // namespace dustsim

@@ -1,0 +1,40 @@
+#pragma once
+// Runs a study's jobs into a study folder, resumably:
+//   STUDY/manifest.json        what the folder is for (checked on every rerun)
+//   STUDY/jobs/<id>/           one collision run folder per job (see collision_job.hpp)
+// A job is finished when its results.json exists (written atomically, last);
+// a job folder without it is from an interrupted run and is redone from scratch.
+// Jobs are split between processes by index (job k belongs to task k mod K), so
+// array tasks and MPI ranks share one folder without a scheduler of our own.
+#include <functional>
+#include <string>
+
+#include "sweep/study.hpp"
+
+namespace dustsim {
+
+struct SweepOptions {
+  std::string study_dir;
+  int parallel = 1;         // jobs run at once in this process
+  int threads_per_job = 1;  // engine threads of each job
+  int task_index = 0;       // this process's share: jobs with index % task_count == task_index
+  int task_count = 1;
+  std::function<void(const std::string&)> log;  // one line per finished job
+};
+
+struct SweepSummary {
+  std::size_t total = 0;    // jobs in the study
+  std::size_t assigned = 0; // jobs of this task
+  std::size_t skipped = 0;  // already finished
+  std::size_t ran = 0;      // finished now
+  std::size_t failed = 0;   // errors (jobs/<id>/error.txt)
+};
+
+// Throws InputError if the folder belongs to a different study or the task split is invalid.
+SweepSummary run_sweep(const Study& study, const SweepOptions& options);
+
+// The folder of a job and whether it is finished.
+std::string job_dir(const std::string& study_dir, const StudyJob& job);
+bool job_finished(const std::string& study_dir, const StudyJob& job);
+
+}  // namespace dustsim

@@ -1,0 +1,73 @@
+#!/usr/bin/env bash
+# End-to-end tests of `dustsim sweep` and `dustsim report` on a tiny study:
+#  1. one process: every job finishes, the report and figures are written;
+#  2. killed midway (SIGKILL) and rerun: finished jobs are skipped, the rest
+#     redone, and the results equal those of the uninterrupted run;
+#  3. two array tasks (--task-index/--task-count), and two MPI ranks where
+#     mpirun exists: the same results as one process.
+# Usage: sweep_test.sh DUSTSIM WORK_DIR SOURCE_DIR
+set -euo pipefail
+dustsim=$1
+work=$2
+src=$3
+study="$src/tests/sweep/tiny-study.toml"
+rm -rf "$work"
+mkdir -p "$work"
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# The outcome of every job of a study folder, one line per job, for comparison
+# (final.grains holds the whole final state: identical runs give identical files).
+fingerprint() {
+  (cd "$1/jobs" && for d in */; do printf '%s %s\n' "$d" "$(cksum < "$d/final.grains")"; done)
+}
+
+# Finished jobs in a study folder.
+count_done() { find "$1/jobs" -name results.json 2>/dev/null | wc -l; }
+
+# 1. One process, with the report.
+"$dustsim" sweep "$study" --out "$work/one" --parallel 2 --report > "$work/one.log"
+[ "$(ls "$work/one/jobs" | wc -l)" -eq 8 ] || fail "expected 8 job folders"
+for f in runs.csv by_vb.csv filling_bavg.csv fragments.csv tau.csv constants.json summary.md phase_diagram.png; do
+  [ -s "$work/one/report/$f" ] || fail "report/$f missing"
+done
+[ "$(tail -n +2 "$work/one/report/runs.csv" | wc -l)" -eq 8 ] || fail "runs.csv should list 8 runs"
+grep -q '"v_frag"' "$work/one/report/constants.json" || fail "constants.json lacks v_frag"
+# Rerun: everything is skipped.
+"$dustsim" sweep "$study" --out "$work/one" --json > "$work/rerun.json"
+grep -q '"skipped": 8' "$work/rerun.json" || fail "a rerun of a finished study should skip all 8 jobs: $(cat "$work/rerun.json")"
+expected=$(fingerprint "$work/one")
+
+# 2. Kill midway, rerun.
+"$dustsim" sweep "$study" --out "$work/killed" --parallel 1 > "$work/killed.log" &
+pid=$!
+for _ in $(seq 1 600); do
+  [ "$(count_done "$work/killed")" -ge 2 ] && break
+  sleep 0.02
+done
+kill -9 "$pid" 2>/dev/null || true
+wait "$pid" 2>/dev/null || true
+done_before=$(count_done "$work/killed")
+[ "$done_before" -ge 1 ] && [ "$done_before" -lt 8 ] || fail "the kill came too late or too early ($done_before jobs done)"
+"$dustsim" sweep "$study" --out "$work/killed" --parallel 1 --json > "$work/resumed.json"
+grep -q "\"skipped\": $done_before" "$work/resumed.json" || fail "resume should skip the $done_before finished jobs: $(cat "$work/resumed.json")"
+[ "$(fingerprint "$work/killed")" = "$expected" ] || fail "resumed study differs from the uninterrupted one"
+
+# 3. Two array tasks into one folder.
+"$dustsim" sweep "$study" --out "$work/array" --task-index 0 --task-count 2 > /dev/null
+"$dustsim" sweep "$study" --out "$work/array" --task-index 1 --task-count 2 > /dev/null
+[ "$(fingerprint "$work/array")" = "$expected" ] || fail "two array tasks differ from one process"
+
+# ... and two MPI ranks, where OpenMPI is installed.
+if command -v mpirun > /dev/null; then
+  mpirun --allow-run-as-root --oversubscribe -np 2 "$dustsim" sweep "$study" --out "$work/mpi" --parallel 1 > "$work/mpi.log"
+  [ "$(fingerprint "$work/mpi")" = "$expected" ] || fail "two MPI ranks differ from one process"
+  echo "MPI: two ranks match one process"
+else
+  echo "MPI: mpirun not found, skipped"
+fi
+
+# A folder made for another study is refused.
+if "$dustsim" sweep "$study" --quick --out "$work/one" > "$work/other.log" 2>&1; then fail "a foreign study folder was accepted"; fi
+grep -q "holds a different study" "$work/other.log" || fail "unclear error for a foreign study folder"
+echo "sweep tests passed"
