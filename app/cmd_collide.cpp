@@ -5,6 +5,8 @@
 #include <filesystem>
 
 #include "common.hpp"
+#include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "experiments/collision_job.hpp"
 #include "progress.hpp"
 
@@ -39,7 +41,7 @@ void print_summary(const nlohmann::json& r, const std::string& dir) {
 void register_collide(CLI::App& app) {
   struct Options {
     CommonOptions common;
-    std::string out;
+    std::string out, resume;
     bool quiet = false;
   };
   auto opts = std::make_shared<Options>();
@@ -47,14 +49,20 @@ void register_collide(CLI::App& app) {
   add_common_options(*cmd, opts->common);
   cmd->add_option("--out", opts->out, "Run folder (default: a new folder under runs/)");
   cmd->add_flag("--quiet", opts->quiet, "No progress line");
+  cmd->add_option("--resume", opts->resume, "Continue the run in this folder from its checkpoint (its config.toml)");
   cmd->footer(
       "Short names for --set: n (grains per cluster), phi (filling factor), v (m/s), b (impact parameter, "
       "fraction of R), t_end (s), dt (s), seed, threads, box (m). See examples/config.toml for every key.");
   cmd->callback([opts] {
-    const Config c = load(opts->common);
-    const std::string dir = opts->out.empty() ? new_run_folder() : opts->out;
+    const bool resume = !opts->resume.empty();
+    if (resume && (opts->common.config_file || !opts->common.overrides.empty() || opts->common.preset || !opts->out.empty()))
+      throw InputError("--resume", opts->resume,
+                       "continues with the folder's own config.toml: --config, --set, --preset and --out do not apply");
+    const Config c = resume ? load_run_config(opts->resume) : load(opts->common);
+    const std::string dir = resume ? opts->resume : (opts->out.empty() ? new_run_folder() : opts->out);
+    install_interrupt_handlers();
     ProgressLine progress(opts->quiet || opts->common.json);
-    JobOptions job{dir, [&](const ThermoRow& row, std::uint64_t total) { progress.update(row, total); }};
+    JobOptions job{dir, resume, [&](const ThermoRow& row, std::uint64_t total) { progress.update(row, total); }};
     const nlohmann::json result = run_collision_job(c, job);
     if (opts->common.json)
       print_json(result);

@@ -5,6 +5,7 @@
 
 #include "common.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "dustsim/version.hpp"
 
 int main(int argc, char** argv) {
@@ -27,6 +28,12 @@ int main(int argc, char** argv) {
   } catch (const dustsim::InputError& e) {
     fmt::print(stderr, "dustsim: error: {}\n", e.what());
     return 2;
+  } catch (const dustsim::Interrupted& e) {
+    fmt::print(stderr, "\ndustsim: {}\n", e.what());
+    return 128 + e.signal();
+  } catch (const dustsim::SimulationError& e) {
+    fmt::print(stderr, "dustsim: simulation stopped: {}\n", e.what());
+    return 3;
   } catch (const std::exception& e) {
     fmt::print(stderr, "dustsim: failed: {}\n", e.what());
     return 1;

@@ -1,9 +1,11 @@
 add_library(dustsim_core STATIC
   core/material.cpp
   core/validate.cpp
+  core/interrupt.cpp
   contact/contact_model.cpp
   engine/particles.cpp
   engine/simulation.cpp
+  engine/guards.cpp
   neighbor/cell_table.cpp
   neighbor/verlet_list.cpp
   experiments/two_grain.cpp
@@ -22,6 +24,7 @@ add_library(dustsim_core STATIC
   io/json_report.cpp
   io/atomic_file.cpp
   io/grain_file.cpp
+  io/checkpoint.cpp
   io/snapshot_writers.cpp
   io/pictures.cpp
   render/image.cpp

@@ -12,6 +12,7 @@ add_executable(dustsim_tests
   unit/test_analysis.cpp
   unit/test_cluster_growth.cpp
   unit/test_grain_file.cpp
+  unit/test_checkpoint_guards.cpp
   physics/test_two_grain.cpp
   physics/test_conservation.cpp
   physics/test_invariance.cpp
@@ -36,3 +37,9 @@ find_program(DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(DEBIAN_PYTHON)
   add_test(NAME figures COMMAND ${DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/figures/test_make_figures.py)
 endif()
+
+# Robustness: a table of bad inputs; checkpoint, kill and resume.
+add_test(NAME bad_inputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_inputs.sh $<TARGET_FILE:dustsim>
+         ${CMAKE_CURRENT_BINARY_DIR}/bad-inputs-work)
+add_test(NAME resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/robustness/resume_test.sh $<TARGET_FILE:dustsim>
+         ${CMAKE_CURRENT_BINARY_DIR}/resume-work)

@@ -4,7 +4,9 @@
     grains_to_lammps.py STATE.grains --data OUT.data --input OUT.in
         [--steps 2000] [--material-json M.json] [--binsize 4e-6]
         [--sort-every 1000] [--sort-binsize 4e-6] [--thermo 1000]
-        [--twisting sds|marshall] [--no-adhesion] [--dump FILE --dump-every K]
+        [--rolling sds|none] [--twisting sds|marshall|none] [--no-adhesion]
+        [--adhesion-style dmt|table]
+        [--liggghts OUT.lig [--restitution E]] [--dump FILE --dump-every K]
         [--print-mapping]
 
 The data file uses `atom_style sphere` (id type diameter density x y z, then a
@@ -131,6 +133,13 @@ def mapping(mat, radius, density, dt):
     k_tw = eta_tw ** 2 / (4.0 * I_red)      # critically damped (no dustsim counterpart)
     # Marshall twisting (alternative): k_tw = 0.5 k_t a^2 = 0 (no tangential spring),
     # damping 0.5 x_t eta_n0 a m_eff a^2, cap 2/3 a mu_t Fn*.
+    # "table" variant: hertz/material (no cohesion in pair granular) plus the
+    # constant adhesion as a tabulated pair force (hybrid/overlay). Pair granular
+    # then caps the friction with Fn* = |F_Hertz + F_damp|, = f_adh at rest at
+    # delta_equ (not 2 f_adh as with DMT), so the friction coefficients double.
+    mu_t_tab = f_slide_equ / f_adh
+    mu_R_tab = D_r / (R_red * f_adh)
+    mu_tw_tab = D_t_equ / f_adh
     marshall_damp_equ = 0.5 * eta_t * a_equ ** 2
     marshall_cap_equ = 2.0 / 3.0 * a_equ * mu_t * 2.0 * f_adh
     # LIGGGHTS (pair gran model hertz tangential history cohesion sjkr
@@ -160,6 +169,8 @@ def mapping(mat, radius, density, dt):
         "sliding_cap_equ": f_slide_equ,
         "eta_r": eta_r, "rolling_kR": k_R, "rolling_gammaR": g_R, "rolling_muR": mu_R,
         "rolling_cap": D_r,
+        "table_tangential_mu": mu_t_tab, "table_rolling_muR": mu_R_tab,
+        "table_twisting_mu": mu_tw_tab,
         "eta_tw": eta_tw, "twisting_k": k_tw, "twisting_gamma": eta_tw,
         "twisting_mu": mu_tw, "twisting_cap_equ": D_t_equ,
         "marshall_twist_damping_equ": marshall_damp_equ,
@@ -168,22 +179,46 @@ def mapping(mat, radius, density, dt):
     }
 
 
-def pair_coeff_line(mp, twisting="sds", adhesion=True):
+def pair_coeff_line(mp, twisting="sds", adhesion=True, rolling="sds", normal="dmt"):
+    """The pair_coeff line of pair granular. normal = "dmt" (cohesion inside
+    pair granular) or "table" (hertz/material; adhesion from a table pair)."""
     coh = mp["cohesion"] if adhesion else 0.0
-    s = (f"pair_coeff * * dmt {mp['E']:.17g} {mp['eta_n0']:.17g} "
-         f"{mp['poisson']:.17g} {coh:.17g} damping viscoelastic "
-         f"tangential linear_nohistory {mp['tangential_xgammat']:.17g} "
-         f"{mp['tangential_mu']:.17g} "
-         f"rolling sds {mp['rolling_kR']:.17g} {mp['rolling_gammaR']:.17g} "
-         f"{mp['rolling_muR']:.17g} ")
+    if normal == "table":
+        mu_t, mu_R, mu_tw = (mp["table_tangential_mu"], mp["table_rolling_muR"],
+                             mp["table_twisting_mu"])
+        s = (f"pair_coeff * * granular hertz/material {mp['E']:.17g} {mp['eta_n0']:.17g} "
+             f"{mp['poisson']:.17g} damping viscoelastic ")
+    else:
+        mu_t, mu_R, mu_tw = mp["tangential_mu"], mp["rolling_muR"], mp["twisting_mu"]
+        s = (f"pair_coeff * * dmt {mp['E']:.17g} {mp['eta_n0']:.17g} "
+             f"{mp['poisson']:.17g} {coh:.17g} damping viscoelastic ")
+    s += f"tangential linear_nohistory {mp['tangential_xgammat']:.17g} {mu_t:.17g} "
+    if rolling == "sds":
+        s += f"rolling sds {mp['rolling_kR']:.17g} {mp['rolling_gammaR']:.17g} {mu_R:.17g} "
+    else:
+        s += "rolling none "
     if twisting == "marshall":
         s += "twisting marshall"
     elif twisting == "none":
         s += "twisting none"
     else:
-        s += (f"twisting sds {mp['twisting_k']:.17g} {mp['twisting_gamma']:.17g} "
-              f"{mp['twisting_mu']:.17g}")
+        s += f"twisting sds {mp['twisting_k']:.17g} {mp['twisting_gamma']:.17g} {mu_tw:.17g}"
     return s
+
+
+def write_adhesion_table(path, mp, points=200):
+    """Constant attraction f_adh for r < 2R: E(r) = f_adh (r - 2R), F = -f_adh,
+    tabulated from 2R/1.5 (never reached) to the cutoff 2R."""
+    rc = 2.0 * mp["radius"]
+    rlo = rc / 1.5
+    f_adh = mp["adhesion_force"]
+    with open(path, "w", encoding="ascii") as f:
+        f.write("# constant adhesion force of dustsim, written by grains_to_lammps.py\n\n")
+        f.write(f"ADHESION\nN {points} R {rlo:.17g} {rc:.17g}\n\n")
+        for i in range(points):
+            r = rlo + (rc - rlo) * i / (points - 1)
+            f.write(f"{i + 1} {r:.17g} {f_adh * (r - rc):.17g} {-f_adh:.17g}\n")
+    return rc
 
 
 def write_data(path, meta, rows, box):
@@ -219,8 +254,19 @@ def write_input(path, data_name, mp, args):
     L.append("comm_modify vel yes")
     L.append(f"read_data {data_name}")
     L.append(f"atom_modify sort {args.sort_every} {args.sort_binsize:g}")
-    L.append("pair_style granular")
-    L.append(pair_coeff_line(mp, args.twisting, not args.no_adhesion))
+    if args.adhesion_style == "table" and not args.no_adhesion:
+        table = os.path.splitext(path)[0] + ".table"
+        rc = write_adhesion_table(table, mp)
+        L.append("pair_style hybrid/overlay granular table linear 200")
+        L.append(pair_coeff_line(mp, args.twisting, True, args.rolling, "table"))
+        L.append(f"pair_coeff * * table {os.path.basename(table)} ADHESION {rc:.17g}")
+    elif args.adhesion_style == "table":
+        L.append("pair_style granular")
+        L.append(pair_coeff_line(mp, args.twisting, False, args.rolling, "table")
+                 .replace("pair_coeff * * granular ", "pair_coeff * * "))
+    else:
+        L.append("pair_style granular")
+        L.append(pair_coeff_line(mp, args.twisting, not args.no_adhesion, args.rolling))
     L.append(f"timestep {mp['time_step']:.17g}")
     L.append(f"neighbor {args.skin:g} bin")
     L.append(f"neigh_modify delay 0 every 1 check yes binsize {args.binsize:g}")
@@ -279,7 +325,7 @@ def write_liggghts_input(path, data_name, mp, args, restitution, ntypes):
     if args.dump:
         L.append(f"dump d all custom {args.dump_every} {args.dump} id type x y z vx vy vz "
                  "omegax omegay omegaz")
-        L.append("dump_modify d sort id")
+        L.append('dump_modify d sort id format "%d %d' + " %.17g" * 9 + '"')
     L.append(f"run {args.steps}")
     with open(path, "w", encoding="ascii") as f:
         f.write("\n".join(L) + "\n")
@@ -297,7 +343,12 @@ def main():
     ap.add_argument("--sort-every", type=int, default=1000)
     ap.add_argument("--sort-binsize", type=float, default=4e-6)
     ap.add_argument("--thermo", type=int, default=1000)
-    ap.add_argument("--twisting", choices=("sds", "marshall", "none"), default="sds")
+    ap.add_argument("--twisting", choices=("sds", "marshall", "none"), default="sds",
+                    help="twisting law (marshall gives NaN with linear_nohistory: README.md)")
+    ap.add_argument("--rolling", choices=("sds", "none"), default="sds")
+    ap.add_argument("--adhesion-style", choices=("dmt", "table"), default="dmt",
+                    help="dmt: cohesion inside pair granular (DMT); table: hertz/material "
+                         "plus a tabulated constant adhesion (pair_style hybrid/overlay)")
     ap.add_argument("--no-adhesion", action="store_true", help="cohesion 0 (validation)")
     ap.add_argument("--dump", help="also dump the atoms to this file")
     ap.add_argument("--dump-every", type=int, default=1000)
@@ -338,7 +389,8 @@ def main():
         ntypes = max(1, max(r[1] for r in rows) + 1)
         write_liggghts_input(args.liggghts, rel, mp, args, e, ntypes)
     if args.print_mapping:
-        mp["pair_coeff"] = pair_coeff_line(mp, args.twisting, not args.no_adhesion)
+        mp["pair_coeff"] = pair_coeff_line(mp, args.twisting, not args.no_adhesion, args.rolling,
+                                           args.adhesion_style)
         json.dump(mp, sys.stdout, indent=2)
         print()
 

@@ -167,11 +167,16 @@ for s in "${STATES[@]}"; do
   "$PY" "$HERE/grains_to_lammps.py" "${STATE_FILE[$s]}" --data "$WORK/$s.data" \
     --input "$WORK/$s.in" "${lig[@]}" --steps "$STEPS" --material-json "$WORK/material.json" \
     --binsize "$BINSIZE" --sort-binsize "$BINSIZE"
+  # the same law with the adhesion as a tabulated pair force next to hertz/material
+  # (pair_style hybrid/overlay): avoids the DMT friction-cap bug (see README.md)
+  "$PY" "$HERE/grains_to_lammps.py" "${STATE_FILE[$s]}" --data "$WORK/$s.data" \
+    --input "$WORK/$s.table.in" --steps "$STEPS" --material-json "$WORK/material.json" \
+    --binsize "$BINSIZE" --sort-binsize "$BINSIZE" --adhesion-style table
 done
 
 # ---------------------------------------------------------------- runs
 RAW="$WORK/raw.csv"
-echo "code,threads,state,rep,grain_steps_per_second,loop_seconds,peak_rss_kb,grains" > "$RAW"
+echo "code,threads,state,rep,grain_steps_per_second,loop_seconds,peak_rss_kb,grains,ke_ratio" > "$RAW"
 
 rss_of() {  # sum of 'Maximum resident set size' over the files given
   local sum=0 f v
@@ -195,36 +200,56 @@ run_dustsim() {  # state threads rep
   local vals
   vals=$("$PY" -c 'import json,sys; j=json.load(open(sys.argv[1])); print(j["grain_steps_per_second"], j["seconds"], j["grains"])' "$out")
   set -- $vals
-  echo "dustsim,$t,$s,$rep,$1,$2,$(rss_of "$tf"),$3" >> "$RAW"
+  echo "dustsim,$t,$s,$rep,$1,$2,$(rss_of "$tf"),$3," >> "$RAW"
 }
 
-run_lmp() {  # code(lammps|liggghts) state ranks rep
+input_of() {  # code state -> "executable input"
+  case $1 in
+    lammps-dmt) echo "lmp $2.in" ;;
+    lammps-table) echo "lmp $2.table.in" ;;
+    liggghts) echo "liggghts $2.lig" ;;
+  esac
+}
+
+ke_ratio() {  # log: kinetic energy at the last thermo step over the first
+  awk '/^ *Step/ {h = 1; next} h && NF == 5 && $1 ~ /^[0-9]+$/ {if (first == "") first = $4; last = $4}
+       /^Loop time/ {h = 0} END {if (first + 0 > 0) printf "%.6g", last / first; else print "nan"}' "$1"
+}
+
+run_lmp() {  # code(lammps-dmt|lammps-table|liggghts) state ranks rep
   local code=$1 s=$2 r=$3 rep=$4 exe inp log
   log="$WORK/$code.log"
-  if [ "$code" = lammps ]; then exe=lmp; inp="$s.in"; else exe=liggghts; inp="$s.lig"; fi
+  read -r exe inp <<< "$(input_of "$code" "$s")"
   rm -f "$log" "$WORK"/time."$code".*
   local cmd=("$exe" -in "$inp" -log "$log" -screen none)
   local wrap=()
   if [ -n "$TIME" ]; then
     wrap=(sh -c 'exec '"$TIME"' -v -o "$0.${OMPI_COMM_WORLD_RANK:-${PMI_RANK:-0}}" "$@"' "$WORK/time.$code")
   fi
+  local rc=0
   if [ "$r" = 1 ]; then
-    (cd "$WORK" && "${wrap[@]}" "${cmd[@]}")
+    (cd "$WORK" && "${wrap[@]}" "${cmd[@]}") >/dev/null 2>&1 || rc=$?
   elif [ $LMP2_MODE = mpi ]; then
-    (cd "$WORK" && "${MPIRUN[@]}" "${wrap[@]}" "${cmd[@]}")
+    (cd "$WORK" && "${MPIRUN[@]}" "${wrap[@]}" "${cmd[@]}") >/dev/null 2>&1 || rc=$?
   else
-    (cd "$WORK" && "${wrap[@]}" "${cmd[@]}" -sf omp -pk omp 2)
+    (cd "$WORK" && "${wrap[@]}" "${cmd[@]}" -sf omp -pk omp 2) >/dev/null 2>&1 || rc=$?
   fi
   local lt loop atoms
   lt=$(sed -n 's/^Loop time of \([0-9.eE+-]*\) on .* with \([0-9]*\) atoms.*/\1 \2/p' "$log" | head -1)
+  if [ $rc != 0 ] || [ -z "$lt" ]; then
+    local why
+    why=$(grep -m1 '^ERROR' "$log" | tr ',' ';' || true)
+    say "$code, $r rank(s), $s, run $rep failed: ${why:-exit status $rc}"
+    echo "$code,$r,$s,$rep,,,,,failed: ${why:-exit status $rc}" >> "$RAW"
+    return 0
+  fi
   loop=${lt% *}
   atoms=${lt#* }
-  [ -n "$lt" ] || { echo "no 'Loop time' in $log" >&2; tail -20 "$log" >&2; exit 1; }
   local rss=""
   if [ -n "$TIME" ]; then rss=$(rss_of "$WORK"/time."$code".*); fi
   local gsps
   gsps=$("$PY" -c "print($atoms * $STEPS / $loop)")
-  echo "$code,$r,$s,$rep,$gsps,$loop,$rss,$atoms" >> "$RAW"
+  echo "$code,$r,$s,$rep,$gsps,$loop,$rss,$atoms,$(ke_ratio "$log")" >> "$RAW"
 }
 
 LOAD_START=$(cut -d' ' -f1-3 /proc/loadavg)
@@ -234,8 +259,10 @@ for s in "${STATES[@]}"; do
     say "state $s, round $rep of $REPEATS"
     run_dustsim "$s" 1 "$rep"
     run_dustsim "$s" 2 "$rep"
-    run_lmp lammps "$s" 1 "$rep"
-    if [ $LMP2_MODE != none ]; then run_lmp lammps "$s" 2 "$rep"; fi
+    for code in lammps-dmt lammps-table; do
+      run_lmp $code "$s" 1 "$rep"
+      if [ $LMP2_MODE != none ]; then run_lmp $code "$s" 2 "$rep"; fi
+    done
     if [ $WITH_LIGGGHTS = 1 ]; then
       run_lmp liggghts "$s" 1 "$rep"
       if [ $LMP2_MODE = mpi ]; then run_lmp liggghts "$s" 2 "$rep"; fi
@@ -265,10 +292,10 @@ with open(sys.argv[1]) as f:
         et += 0.5 * m * sum(x * x for x in v); er += 0.5 * I * sum(x * x for x in w)
 print(f"{sys.argv[2]},dustsim,{et!r},{er!r}")
 EOF
-    for code in lammps liggghts; do
+    for code in lammps-dmt lammps-table liggghts; do
       if [ $code = liggghts ] && [ $WITH_LIGGGHTS = 0 ]; then continue; fi
-      if [ $code = lammps ]; then exe=lmp; inp="$s.in"; else exe=liggghts; inp="$s.lig"; fi
-      (cd "$WORK" && "$exe" -in "$inp" -log "$WORK/ke-$code.log" -screen none)
+      read -r exe inp <<< "$(input_of "$code" "$s")"
+      (cd "$WORK" && "$exe" -in "$inp" -log "$WORK/ke-$code.log" -screen none) >/dev/null 2>&1 || true
       awk -v s="$s" -v c="$code" -v n="$STEPS" '$1 == n && NF == 5 && $2 ~ /^[0-9.e+-]+$/ {l = $0}
         END {split(l, a, " "); if (l != "") print s "," c "," a[4] "," a[5]}' "$WORK/ke-$code.log" >> "$KE"
     done
@@ -277,7 +304,7 @@ fi
 T1=$(date +%s)
 
 # ---------------------------------------------------------------- table
-LMP_VERSION=$(awk 'NR==1 {print; exit}' "$WORK/lammps.log" 2>/dev/null || true)
+LMP_VERSION=$(awk 'NR==1 {print; exit}' "$WORK/lammps-table.log" 2>/dev/null || true)
 LIG_VERSION=""
 if [ $WITH_LIGGGHTS = 1 ]; then
   LIG_VERSION=$(awk 'NR==1 {print; exit}' "$WORK/liggghts.log" 2>/dev/null || true)
@@ -291,34 +318,57 @@ mkdir -p "$(dirname "$OUT")"
 import csv, statistics, sys
 raw, ke_path, out = sys.argv[1:4]
 rows = list(csv.DictReader(open(raw)))
+
+def blew_up(r):
+    # failed, or kinetic energy at the end more than 1.5 times that at the start
+    if r["ke_ratio"].startswith("failed") or not r["grain_steps_per_second"]:
+        return True
+    try:
+        x = float(r["ke_ratio"])
+    except ValueError:
+        return r["code"] != "dustsim"
+    return not (x == x and x < 1.5)
+
 groups = {}
 for r in rows:
     groups.setdefault((r["code"], int(r["threads"]), r["state"]), []).append(r)
-med = {k: statistics.median(float(r["grain_steps_per_second"]) for r in v) for k, v in groups.items()}
-order = {"dustsim": 0, "lammps": 1, "liggghts": 2}
+good = {k: [r for r in v if r["code"] == "dustsim" or not blew_up(r)] for k, v in groups.items()}
+med = {k: statistics.median(float(r["grain_steps_per_second"]) for r in v) for k, v in good.items() if v}
+order = {"dustsim": 0, "lammps-dmt": 1, "lammps-table": 2, "liggghts": 3}
 states = ["initial", "compacted"]
 keys = sorted(groups, key=lambda k: (states.index(k[2]), k[1], order[k[0]]))
-name = {"dustsim": "dustsim", "lammps": "LAMMPS", "liggghts": "LIGGGHTS"}
+name = {"dustsim": "dustsim", "lammps-dmt": "LAMMPS dmt", "lammps-table": "LAMMPS hertz+table",
+        "liggghts": "LIGGGHTS"}
 lines = []
 lines.append("# dustsim vs LAMMPS speed benchmark")
 lines.append("")
 lines.append(f"- date: $(date -u +%Y-%m-%dT%H:%M:%SZ); machine: $(nproc) cores, ${CPU}; $(uname -sr)")
-lines.append(f"- grains: {rows[0]['grains']} (N = $N per cluster), {int('$STEPS')} steps of 50 ps per run, "
+lines.append(f"- grains: {2 * int('$N')} (N = $N per cluster), {int('$STEPS')} steps of 50 ps per run, "
              f"$REPEATS runs per configuration, medians (runs interleaved)")
 lines.append("- dustsim $DS_VERSION; ${LMP_VERSION}${LIG_VERSION:+; $LIG_VERSION}")
 lines.append("- LAMMPS at 2 ranks: ${LMP2_MODE} (${MPI_DESC}); dustsim at 2: OpenMP threads (--set threads=2)")
 lines.append("- load average at start / end: $LOAD_START / $LOAD_END; wall time $((T1 - T0)) s")
 lines.append("- grain-steps/s: dustsim's own report (loop time); LAMMPS/LIGGGHTS: atoms x steps / 'Loop time'")
 lines.append("- peak memory: /usr/bin/time 'Maximum resident set size', summed over ranks")
+lines.append("- LAMMPS dmt: pair granular dmt + damping viscoelastic + tangential linear_nohistory + "
+             "rolling sds + twisting sds. LAMMPS hertz+table: the same law with hertz/material in "
+             "pair granular and the constant adhesion as pair table (hybrid/overlay). With dmt this "
+             "LAMMPS version caps the friction with an uninitialised variable (see README.md) and "
+             "some runs blow up; runs that fail or whose kinetic energy grows more than 1.5 times "
+             "are left out of the medians and counted under 'blown up'")
 lines.append("")
-lines.append("| code | threads/ranks | state | median grain-steps/s | min - max | peak RSS [MB] | RSS per grain [kB] | dustsim / this |")
-lines.append("|---|---|---|---|---|---|---|---|")
+lines.append("| code | threads/ranks | state | median grain-steps/s | min - max | peak RSS [MB] | RSS per grain [kB] | dustsim / this | blown up |")
+lines.append("|---|---|---|---|---|---|---|---|---|")
 for k in keys:
     code, t, s = k
     g = groups[k]
-    vals = [float(r["grain_steps_per_second"]) for r in g]
-    rss = [int(r["peak_rss_kb"]) for r in g if r["peak_rss_kb"]]
-    grains = int(float(g[0]["grains"]))
+    nbad = len(g) - len(good[k])
+    if not good[k]:
+        lines.append(f"| {name[code]} | {t} | {s} | (all runs blew up) | | | | | {nbad}/{len(g)} |")
+        continue
+    vals = [float(r["grain_steps_per_second"]) for r in good[k]]
+    rss = [int(r["peak_rss_kb"]) for r in good[k] if r["peak_rss_kb"]]
+    grains = int(float(good[k][0]["grains"]))
     rss_med = statistics.median(rss) if rss else None
     ratio = ""
     ds = med.get(("dustsim", t, s))
@@ -326,7 +376,7 @@ for k in keys:
         ratio = f"{ds / med[k]:.2f}"
     lines.append(f"| {name[code]} | {t} | {s} | {med[k]:.3g} | {min(vals):.3g} - {max(vals):.3g} | "
                  + (f"{rss_med / 1024:.1f} | {rss_med / grains:.2f}" if rss_med else "n/a | n/a")
-                 + f" | {ratio} |")
+                 + f" | {ratio} | {'' if code == 'dustsim' else f'{nbad}/{len(g)}'} |")
 ke = list(csv.DictReader(open(ke_path)))
 if ke:
     lines.append("")
@@ -342,11 +392,14 @@ if ke:
 lines.append("")
 lines.append("Raw runs:")
 lines.append("")
-lines.append("| code | threads/ranks | state | run | grain-steps/s | loop s | peak RSS kB |")
-lines.append("|---|---|---|---|---|---|---|")
+lines.append("| code | threads/ranks | state | run | grain-steps/s | loop s | peak RSS kB | KE end/start |")
+lines.append("|---|---|---|---|---|---|---|---|")
+def num(x, fmt):
+    return format(float(x), fmt) if x else ""
 for r in rows:
     lines.append(f"| {name[r['code']]} | {r['threads']} | {r['state']} | {r['rep']} | "
-                 f"{float(r['grain_steps_per_second']):.4g} | {float(r['loop_seconds']):.4g} | {r['peak_rss_kb']} |")
+                 f"{num(r['grain_steps_per_second'], '.4g')} | {num(r['loop_seconds'], '.4g')} | "
+                 f"{r['peak_rss_kb']} | {r['ke_ratio']} |")
 text = "\n".join(lines) + "\n"
 open(out, "w").write(text)
 print(text)

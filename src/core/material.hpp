@@ -41,6 +41,7 @@ struct ModelSettings {
   bool adhesion = true;   // constant adhesion force f_adh while in contact
   bool friction = true;   // sliding, rolling and twisting friction
   bool damping = true;    // viscoelastic normal damping (A)
+  bool allow_large_time_step = false;  // accept dt beyond the safe fraction of the contact time
 
   void validate() const;
 };

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace dustsim {
 
@@ -19,6 +20,16 @@ Simulation::Simulation(Particles particles, Box box, ContactModel model, Simulat
     : particles_(std::move(particles)), box_(box), model_(model), settings_(settings), neighbors_(settings.skin) {
   if (settings_.threads <= 0) settings_.threads = omp_get_max_threads();
   refresh();
+}
+
+Simulation::Simulation(Particles particles, Box box, ContactModel model, SimulationSettings settings,
+                       const Restart& restart)
+    : particles_(std::move(particles)), box_(box), model_(model), settings_(settings), neighbors_(settings.skin),
+      steps_(restart.steps) {
+  if (settings_.threads <= 0) settings_.threads = omp_get_max_threads();
+  if (restart.reference_positions.size() != particles_.size())
+    throw std::invalid_argument("restart: reference positions do not match the grains");
+  neighbors_.build(restart.reference_positions, particles_.radius, box_);
 }
 
 void Simulation::refresh() {

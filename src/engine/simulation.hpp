@@ -34,6 +34,16 @@ class Simulation {
  public:
   Simulation(Particles particles, Box box, ContactModel model, SimulationSettings settings);
 
+  // A run continued from a checkpoint: the particles carry the forces and
+  // torques of the step they were saved at, and the neighbour list is rebuilt
+  // from the positions of its last build, so the run goes on bit for bit as if
+  // it had never stopped.
+  struct Restart {
+    std::uint64_t steps;
+    std::vector<Vec3> reference_positions;
+  };
+  Simulation(Particles particles, Box box, ContactModel model, SimulationSettings settings, const Restart& restart);
+
   // Advances by `steps` time steps.
   void run(std::uint64_t steps);
   void step();

@@ -10,6 +10,9 @@
 //   initial.png, final.png  grains coloured by original cluster
 //   final-filling.png       cut-away of the final state coloured by local filling factor
 //   snapshot-<step>.png     grains by original cluster at each snapshot time
+//   config.toml             the resolved configuration (what --resume reads)
+//   checkpoint.bin          the last checkpoint (every output.checkpoint_every
+//                           steps or checkpoint_minutes, and on SIGINT/SIGTERM)
 #include <functional>
 #include <string>
 
@@ -22,12 +25,21 @@ namespace dustsim {
 
 struct JobOptions {
   std::string out_dir;
+  bool resume = false;  // continue from out_dir/checkpoint.bin with out_dir/config.toml
   // Called at every time-series row with the row and the total step count.
   std::function<void(const ThermoRow&, std::uint64_t total_steps)> progress;
 };
 
 // Runs the collision and returns the results JSON (also written to results.json).
+// A resumed run gives the same final state and outcome, bit for bit, as one
+// that was never stopped (same thread count). Throws Interrupted after writing
+// a checkpoint when SIGINT/SIGTERM arrive (if install_interrupt_handlers() was
+// called), SimulationError when a health check fails (the last good checkpoint
+// is kept).
 nlohmann::json run_collision_job(const Config& config, const JobOptions& options);
+
+// The configuration a run folder was started with (its config.toml).
+Config load_run_config(const std::string& run_dir);
 
 // The analysis of a state: outcome JSON, plus pictures and dumps into out_dir if not empty.
 nlohmann::json analyze_state(const Particles& particles, const Box& box, std::uint64_t step, double time,

@@ -32,12 +32,14 @@ void run_collision(Simulation& sim, const RunSchedule& schedule, CollisionObserv
   };
   if (sim.steps() == 0) at_event(0);
   while (sim.steps() < schedule.total_steps) {
-    // Run to the next thermo step or snapshot, whichever comes first.
+    // Run to the next thermo step, snapshot or poll, whichever comes first.
     std::uint64_t next = std::min(schedule.total_steps, (sim.steps() / schedule.thermo_every + 1) * schedule.thermo_every);
+    next = std::min(next, (sim.steps() / kPollSteps + 1) * kPollSteps);
     const auto snap = std::upper_bound(schedule.snapshot_steps.begin(), schedule.snapshot_steps.end(), sim.steps());
     if (snap != schedule.snapshot_steps.end()) next = std::min(next, *snap);
     sim.run(next - sim.steps());
     at_event(sim.steps());
+    observer.on_poll(sim);
   }
 }
 

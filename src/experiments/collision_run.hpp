@@ -25,7 +25,13 @@ class CollisionObserver {
   virtual ~CollisionObserver() = default;
   virtual void on_thermo(const Simulation&, const ThermoRow&) {}
   virtual void on_snapshot(const Simulation&, double /*time*/) {}
+  // After every stretch of at most kPollSteps steps (checkpoints, signals);
+  // after the thermo and snapshot calls of that step.
+  virtual void on_poll(const Simulation&) {}
 };
+
+// Longest stretch of steps between observer polls.
+inline constexpr std::uint64_t kPollSteps = 1000;
 
 struct RunSchedule {
   std::uint64_t total_steps = 0;
@@ -39,7 +45,7 @@ ThermoRow thermo_row(const Simulation& sim, double initial_energy);
 
 // Runs from the simulation's current step to schedule.total_steps, calling the
 // observer at step 0 (if starting there), every thermo_every steps, at the
-// snapshot steps, and at the end.
+// snapshot steps, at the end, and to poll at least every kPollSteps steps.
 void run_collision(Simulation& sim, const RunSchedule& schedule, CollisionObserver& observer);
 
 }  // namespace dustsim

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <map>
+#include <memory>
+#include <sstream>
 
 #include "core/error.hpp"
 #include "core/validate.hpp"
@@ -21,6 +23,7 @@ const std::map<std::string, std::string>& aliases() {
       {"phi", "collision.filling_factor"}, {"v", "collision.speed"},
       {"b", "collision.impact_parameter"}, {"t_end", "collision.duration"},
       {"seed", "collision.seed"},       {"box", "collision.box"},
+      {"checkpoint_every", "output.checkpoint_every"}, {"checkpoint_minutes", "output.checkpoint_minutes"},
   };
   return a;
 }
@@ -46,6 +49,7 @@ void read_model(StrictTable t, ModelSettings& s) {
   t.read("adhesion", s.adhesion);
   t.read("friction", s.friction);
   t.read("damping", s.damping);
+  t.read("allow_large_time_step", s.allow_large_time_step);
   t.finish();
 }
 
@@ -84,6 +88,8 @@ void read_output(StrictTable t, OutputSpec& o) {
   t.read("image_size", o.image_size);
   t.read("pictures", o.pictures);
   t.read("dumps", o.dumps);
+  t.read("checkpoint_every", o.checkpoint_every);
+  t.read("checkpoint_minutes", o.checkpoint_minutes);
   t.finish();
 }
 
@@ -144,6 +150,12 @@ Config read_config(const toml::table& table) {
   c.model.validate();
   c.collision.validate();
   c.output.validate();
+  const double dt_max = max_safe_time_step(c.material, c.collision.speed);
+  if (c.model.time_step > dt_max && !c.model.allow_large_time_step)
+    throw InputError("model.time_step", format_value(c.model.time_step),
+                     fmt::format("must be <= {:.3g} s, a twentieth of the Hertz contact time at {:g} m/s, or the "
+                                 "contacts are not resolved (set model.allow_large_time_step = true to force)",
+                                 dt_max, std::max(c.collision.speed, 1.0)));
   c.engine.time_step = c.model.time_step;
   require_positive("engine.skin", c.engine.skin, "m");
   return c;
@@ -154,6 +166,45 @@ void OutputSpec::validate() const {
   if (image_size < 16 || image_size > 8192)
     throw InputError("output.image_size", std::to_string(image_size), "must be in [16, 8192] pixels");
   for (double t : snapshot_times) require_non_negative("output.snapshot_times", t, "s");
+  if (checkpoint_every < 0)
+    throw InputError("output.checkpoint_every", std::to_string(checkpoint_every), "must be >= 0 (steps; 0: off)");
+  require_non_negative("output.checkpoint_minutes", checkpoint_minutes, "minutes; 0: off");
+}
+
+double max_safe_time_step(const Material& material, double speed) {
+  return hertz_contact_time(material, std::max(speed, 1.0)) / 20.0;
+}
+
+namespace {
+
+// nlohmann JSON (objects, arrays, scalars) to a TOML node.
+std::unique_ptr<toml::node> toml_of(const nlohmann::json& j) {
+  if (j.is_object()) {
+    auto t = std::make_unique<toml::table>();
+    for (const auto& [k, v] : j.items()) t->insert(k, std::move(*toml_of(v)));
+    return t;
+  }
+  if (j.is_array()) {
+    auto a = std::make_unique<toml::array>();
+    for (const auto& v : j) a->push_back(std::move(*toml_of(v)));
+    return a;
+  }
+  if (j.is_boolean()) return std::make_unique<toml::value<bool>>(j.get<bool>());
+  if (j.is_number_integer()) return std::make_unique<toml::value<std::int64_t>>(j.get<std::int64_t>());
+  if (j.is_number()) return std::make_unique<toml::value<double>>(j.get<double>());
+  return std::make_unique<toml::value<std::string>>(j.is_string() ? j.get<std::string>() : j.dump());
+}
+
+}  // namespace
+
+std::string to_toml_text(const Config& c) {
+  nlohmann::json j = to_json(c);
+  // The material's name is its preset; every value is written out as well.
+  j["material"]["preset"] = j["material"]["name"];
+  j["material"].erase("name");
+  std::ostringstream s;
+  s << *toml_of(j)->as_table() << "\n";
+  return s.str();
 }
 
 nlohmann::json to_json(const Config& c) {
@@ -167,7 +218,8 @@ nlohmann::json to_json(const Config& c) {
             {"box", k.box}, {"cluster_a", k.cluster_a}, {"cluster_b", k.cluster_b}}},
           {"output",
            {{"thermo_every", c.output.thermo_every}, {"snapshot_times", c.output.snapshot_times},
-            {"image_size", c.output.image_size}, {"pictures", c.output.pictures}, {"dumps", c.output.dumps}}}};
+            {"image_size", c.output.image_size}, {"pictures", c.output.pictures}, {"dumps", c.output.dumps},
+            {"checkpoint_every", c.output.checkpoint_every}, {"checkpoint_minutes", c.output.checkpoint_minutes}}}};
 }
 
 toml::table read_toml_file(const std::string& path) {

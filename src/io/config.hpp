@@ -23,6 +23,8 @@ struct OutputSpec {
   long long image_size = 800;          // PNG width and height [pixels]
   bool pictures = true;                // PNG pictures of snapshots and the final state
   bool dumps = true;                   // LAMMPS dump and extended XYZ of snapshots and the final state
+  long long checkpoint_every = 100000; // steps between checkpoints (0: only by time and at signals)
+  double checkpoint_minutes = 10.0;    // wall-clock minutes between checkpoints (0: only by steps)
 
   void validate() const;
 };
@@ -37,6 +39,12 @@ struct Config {
 
 // The whole configuration as JSON (recorded in every result file).
 nlohmann::json to_json(const Config& c);
+// The same as TOML text, readable back by load_config (a run folder's config.toml).
+std::string to_toml_text(const Config& c);
+
+// Largest time step accepted without model.allow_large_time_step: a twentieth
+// of the elastic Hertz contact time at the collision speed (at least 1 m/s).
+double max_safe_time_step(const Material& material, double speed);
 
 // Parses `key=value` overrides into a TOML table (values in TOML syntax; a bare
 // word is taken as a string). Short aliases (e.g. `dt`) map to their full keys.

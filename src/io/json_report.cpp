@@ -18,7 +18,8 @@ nlohmann::json to_json(const Material& m) {
 nlohmann::json to_json(const ModelSettings& s) {
   return {{"time_step", s.time_step},     {"friction_regularization", s.friction_regularization},
           {"clip_repulsion", s.clip_repulsion}, {"adhesion", s.adhesion},
-          {"friction", s.friction},        {"damping", s.damping}};
+          {"friction", s.friction},        {"damping", s.damping},
+          {"allow_large_time_step", s.allow_large_time_step}};
 }
 
 nlohmann::json derived_json(const Material& m, const ModelSettings& s) {

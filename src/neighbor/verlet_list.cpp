@@ -4,37 +4,40 @@
 
 namespace dustsim {
 
-void VerletList::build(const Particles& particles, const Box& box) {
-  const std::size_t n = particles.size();
-  const double max_radius = n ? *std::max_element(particles.radius.begin(), particles.radius.end()) : 0.0;
-  cells_.build(particles.position, box, 2.0 * max_radius + skin_);
+void VerletList::build(const Particles& particles, const Box& box) { build(particles.position, particles.radius, box); }
+
+void VerletList::build(const std::vector<Vec3>& positions, const std::vector<double>& radii, const Box& box) {
+  const std::size_t n = positions.size();
+  const double max_radius = n ? *std::max_element(radii.begin(), radii.end()) : 0.0;
+  cells_.build(positions, box, 2.0 * max_radius + skin_);
 
   start_.resize(n + 1);
   neighbors_.clear();
   for (std::size_t i = 0; i < n; ++i) {
     start_[i] = static_cast<std::uint32_t>(neighbors_.size());
-    add_pairs_of(i, particles, box);
+    add_pairs_of(i, positions, radii, box);
   }
   start_[n] = static_cast<std::uint32_t>(neighbors_.size());
-  reference_positions_ = particles.position;
+  reference_positions_ = positions;
   ++builds_;
 }
 
-void VerletList::add_pairs_of(std::size_t i, const Particles& particles, const Box& box) {
-  const Vec3& xi = particles.position[i];
-  const double reach_i = particles.radius[i] + skin_;
+void VerletList::add_pairs_of(std::size_t i, const std::vector<Vec3>& positions, const std::vector<double>& radii,
+                              const Box& box) {
+  const Vec3& xi = positions[i];
+  const double reach_i = radii[i] + skin_;
   const std::size_t first = neighbors_.size();
   auto consider = [&](std::uint32_t j) {
     if (j <= i) return;
-    const double cut = reach_i + particles.radius[j];
-    if (norm2(box.minimum_image(xi - particles.position[j])) < cut * cut) neighbors_.push_back(j);
+    const double cut = reach_i + radii[j];
+    if (norm2(box.minimum_image(xi - positions[j])) < cut * cut) neighbors_.push_back(j);
   };
 
   const int nc = cells_.cells_per_side();
   if (nc < 3) {
     // Fewer than three cells per side: the 27 neighbour cells would repeat, so
     // test every grain (only small boxes get here).
-    for (std::uint32_t j = static_cast<std::uint32_t>(i) + 1; j < particles.size(); ++j) consider(j);
+    for (std::uint32_t j = static_cast<std::uint32_t>(i) + 1; j < positions.size(); ++j) consider(j);
   } else {
     int cx, cy, cz;
     cells_.cell_of(xi, cx, cy, cz);

@@ -18,6 +18,11 @@ class VerletList {
 
   // Lists every pair with centre distance < R_i + R_j + skin.
   void build(const Particles& particles, const Box& box);
+  // The same for given positions (a restart rebuilds the list a checkpoint was
+  // taken with from its reference positions, so rebuilds happen at the same steps).
+  void build(const std::vector<Vec3>& positions, const std::vector<double>& radii, const Box& box);
+  // Positions at the last build.
+  const std::vector<Vec3>& reference_positions() const { return reference_positions_; }
   // True when a grain has moved more than skin/2 since the last build.
   bool needs_rebuild(const Particles& particles) const;
 
@@ -31,7 +36,7 @@ class VerletList {
   double skin() const { return skin_; }
 
  private:
-  void add_pairs_of(std::size_t i, const Particles& particles, const Box& box);
+  void add_pairs_of(std::size_t i, const std::vector<Vec3>& positions, const std::vector<double>& radii, const Box& box);
 
   double skin_;
   std::uint64_t builds_ = 0;

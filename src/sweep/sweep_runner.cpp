@@ -81,7 +81,7 @@ SweepSummary run_sweep(const Study& study, const SweepOptions& opt) {
         merge_into(t, parse_overrides(job.overrides));
         Config config = read_config(t);
         config.engine.threads = opt.threads_per_job;
-        const nlohmann::json r = run_collision_job(config, {dir, {}});
+        const nlohmann::json r = run_collision_job(config, {dir, false, {}});
         ok = true;
         line = fmt::format("{}: {} N_s = {:.3f} X = {:.3f} phi = {:.3f}", job.id, r["outcome"].get<std::string>(),
                            r["n_s"].get<double>(), r["x"].get<double>(), r["filling_factor"].get<double>());

@@ -111,8 +111,8 @@ TEST(CollisionJob, SameSeedAndThreadsReproduceExactly) {
   c.output.snapshot_times = {1e-7};
   const auto dir = std::filesystem::temp_directory_path();
   const std::string a = (dir / "dustsim-job-a").string(), b = (dir / "dustsim-job-b").string();
-  const nlohmann::json ra = run_collision_job(c, {a, {}});
-  const nlohmann::json rb = run_collision_job(c, {b, {}});
+  const nlohmann::json ra = run_collision_job(c, {a, false, {}});
+  const nlohmann::json rb = run_collision_job(c, {b, false, {}});
   for (const char* key : {"n1", "n2", "n_s", "x", "outcome", "filling_factor", "fragment_sizes", "contacts", "energies"})
     EXPECT_EQ(ra[key], rb[key]) << key;
   EXPECT_EQ(read_all(a + "/final.grains"), read_all(b + "/final.grains"));

@@ -66,6 +66,18 @@ TEST(Config, ExampleFileListsEveryKeyWithItsDefault) {
   EXPECT_EQ(to_json(file), to_json(from_string("")));
 }
 
+TEST(Config, TomlTextReadsBackToTheSameConfig) {
+  const Config c = from_string("[material]\ndensity = 2100.5\n", {"v=12.5", "output.snapshot_times=[1e-6, 2e-6]",
+                                                                  "model.clip_repulsion=true", "seed=77"});
+  EXPECT_EQ(to_json(from_string(to_toml_text(c))), to_json(c));
+}
+
+TEST(Config, TimeStepTooLargeForTheContactsIsRefused) {
+  const std::string e = error_of("", {"dt=1e-9"});
+  EXPECT_NE(e.find("model.time_step = 1e-09: must be <="), std::string::npos) << e;
+  EXPECT_NO_THROW(from_string("", {"dt=1e-9", "model.allow_large_time_step=true"}));
+}
+
 TEST(Config, CollisionAliases) {
   const Config c = from_string("", {"n=300", "phi=0.3", "v=12.5", "b=0.4", "t_end=2e-6", "seed=9", "threads=2", "box=1e-3"});
   EXPECT_EQ(c.collision.grains, 300u);

@@ -11,6 +11,8 @@ the same problem as dustsim.
    cohesion) for 20,000 steps (1e-6 s, about 100 oscillation periods).
 3. Fragmentation velocity of that dimer (bisection over LAMMPS runs) against
    `dustsim vfrag`.
+5. With --liggghts: the same restitution, dimer and v_frag runs in LIGGGHTS
+   (its law differs by design; reported, not checked).
 4. An oblique (offset R) collision with adhesion at 1 m/s: outgoing normal
    and tangential speed and spin against `dustsim pair --v 1 --b 0.76e-6`. This one
    exercises the tangential and rolling terms, which are NOT the same law in
@@ -36,6 +38,8 @@ R = 0.76e-6
 RHO = 2000.0
 BOX = 1e-4          # as dustsim's two-grain runs
 START = 2 * R * (1 + 1e-3)  # dustsim pair: centre distance at the start
+STYLES = ("dmt", "table")
+STYLE_NAMES = {"dmt": "pair granular dmt", "table": "hertz/material + pair table adhesion"}
 
 
 def run(cmd, cwd=None):
@@ -90,19 +94,27 @@ def read_dump(path):
 
 
 def lammps_pair(work, name, sep, v_rel, steps, dump_every, lmp, mat, offset=0.0,
-                adhesion=True):
+                adhesion=True, liggghts=None, style="dmt"):
+    """Run the two-grain case in LAMMPS (or, with liggghts = its executable, in
+    LIGGGHTS with the converter's LIGGGHTS input) and return the dump frames."""
     g = os.path.join(work, name + ".grains")
     write_pair(g, sep, v_rel, offset)
     data, inp, dump = name + ".data", name + ".in", name + ".dump"
     cmd = [sys.executable, CONVERTER, g, "--data", os.path.join(work, data),
            "--input", os.path.join(work, inp), "--steps", str(steps),
            "--dump", dump, "--dump-every", str(dump_every), "--thermo", str(steps)]
+    if liggghts:
+        cmd += ["--liggghts", os.path.join(work, name + ".lig")]
     if mat:
         cmd += ["--material-json", mat]
     if not adhesion:
         cmd.append("--no-adhesion")
+    cmd += ["--adhesion-style", style]
     run(cmd)
-    run([lmp, "-in", inp, "-log", "none", "-screen", "none"], cwd=work)
+    if liggghts:
+        run([liggghts, "-in", name + ".lig", "-log", "none", "-screen", "none"], cwd=work)
+    else:
+        run([lmp, "-in", inp, "-log", "none", "-screen", "none"], cwd=work)
     return read_dump(os.path.join(work, dump))
 
 
@@ -123,6 +135,8 @@ def main():
     ap.add_argument("--lmp", default="lmp")
     ap.add_argument("--workdir")
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--liggghts", nargs="?", const="liggghts", default=None,
+                    help="also check the LIGGGHTS input (executable, default liggghts)")
     args = ap.parse_args()
     dustsim = os.path.abspath(args.dustsim)
     work = args.workdir or tempfile.mkdtemp(prefix="dustsim-lammps-checks-")
@@ -135,7 +149,7 @@ def main():
     res = {"workdir": work}
     ok = True
 
-    # 1. restitution without adhesion
+    # 1. restitution without adhesion (the same Hertz + damping in both LAMMPS inputs)
     res["restitution"] = []
     for v in (0.1, 1.0, 10.0):
         ds = json.loads(run([dustsim, "pair", "--v", repr(v), "--no-adhesion", "--json"]))
@@ -150,77 +164,113 @@ def main():
         ok &= abs(row["rel_diff"]) < 1e-6 and row["separated"]
         res["restitution"].append(row)
 
-    # 2. resting dimer at the equilibrium overlap
-    steps = 20000
-    fr = lammps_pair(work, "dimer", 2 * R - d_equ, 0.0, steps, 100, args.lmp, mat)
-    devs, vmax, wmax = [], 0.0, 0.0
-    for _, atoms in fr:
-        r, vn, vt = split_state(atoms[1], atoms[2])
-        devs.append(abs((2 * R - r) - d_equ))
-        vmax = max(vmax, max(abs(x) for x in atoms[1][3:6] + atoms[2][3:6]))
-        wmax = max(wmax, max(abs(x) for x in atoms[1][6:9] + atoms[2][6:9]))
-    res["dimer"] = {"steps": steps, "equilibrium_overlap": d_equ,
-                    "max_overlap_deviation": max(devs),
-                    "max_overlap_deviation_rel": max(devs) / d_equ,
-                    "max_speed": vmax, "max_spin": wmax}
-    ok &= max(devs) / d_equ < 1e-6 and vmax < 1e-6
-
-    # 3. fragmentation velocity, bisection over LAMMPS runs
     ds_vf = json.loads(run([dustsim, "vfrag", "--json"]))
-    lo, hi = 0.1, 1.0
-    for it in range(14):
-        mid = 0.5 * (lo + hi)
-        fr = lammps_pair(work, "vfrag", 2 * R - d_equ, -mid, 4000, 4000, args.lmp, mat)
-        r, _, _ = split_state(fr[-1][1][1], fr[-1][1][2])
-        if r > 2 * R:
-            hi = mid
-        else:
-            lo = mid
-    vf_l = 0.5 * (lo + hi)
-    vf_d = ds_vf["v_frag_relative"]
-    res["vfrag"] = {"dustsim": vf_d, "dustsim_bracket": ds_vf.get("bracket"),
-                    "lammps": vf_l, "lammps_bracket": [lo, hi], "rel_diff": vf_l / vf_d - 1}
-    ok &= abs(vf_l / vf_d - 1) < 2e-3
+    off = R  # oblique case: offset of the lines of motion, sin(angle) = off / (2R) = 0.5
+    ds_ob = json.loads(run([dustsim, "pair", "--v", "1", "--b", repr(off), "--json"]))
+    for style in STYLES:
+        res[style] = sr = {}
+        # 2. resting dimer at the equilibrium overlap
+        steps = 20000
+        fr = lammps_pair(work, f"dimer_{style}", 2 * R - d_equ, 0.0, steps, 100, args.lmp, mat,
+                         style=style)
+        devs, vmax, wmax = [], 0.0, 0.0
+        for _, atoms in fr:
+            r, vn, vt = split_state(atoms[1], atoms[2])
+            devs.append(abs((2 * R - r) - d_equ))
+            vmax = max(vmax, max(abs(x) for x in atoms[1][3:6] + atoms[2][3:6]))
+            wmax = max(wmax, max(abs(x) for x in atoms[1][6:9] + atoms[2][6:9]))
+        sr["dimer"] = {"steps": steps, "equilibrium_overlap": d_equ,
+                       "max_overlap_deviation": max(devs),
+                       "max_overlap_deviation_rel": max(devs) / d_equ,
+                       "max_speed": vmax, "max_spin": wmax}
+        ok &= max(devs) / d_equ < 1e-6 and vmax < 1e-6
 
-    # 4. oblique collision with adhesion (tangential/rolling terms differ by design)
-    off = R  # offset of the lines of motion: sin(angle) = off / (2R) = 0.5
-    ds = json.loads(run([dustsim, "pair", "--v", "1", "--b", repr(off), "--json"]))
-    sep = math.sqrt(START ** 2 - off ** 2)
-    fr = lammps_pair(work, "oblique", sep, 1.0, 2000, 1, args.lmp, mat, offset=off)
-    release = None
-    touch_step = None
-    for step, atoms in fr:
-        a, b = atoms[1], atoms[2]   # LAMMPS ids 1, 2 = dustsim grains 0, 1
-        r = math.sqrt(sum((a[k] - b[k]) ** 2 for k in range(3)))
-        if r < 2 * R:
-            if touch_step is None:
-                touch_step = step
-        elif touch_step is not None:
-            release = (step, a, b)
-            break
-    o = {"offset": off, "lammps_stuck": release is None,
-         "dustsim": {k: ds[k] for k in ("stuck", "normal_speed_in", "normal_speed_out",
-                                        "tangential_speed_out", "spin_out", "restitution",
-                                        "contact_time", "max_overlap")}}
-    if release:
-        step, a, b = release
-        d = [a[k] - b[k] for k in range(3)]
-        r = math.sqrt(sum(x * x for x in d))
-        n = [x / r for x in d]
-        vrel = [a[3 + k] - b[3 + k] for k in range(3)]
-        vn = sum(vrel[k] * n[k] for k in range(3))
-        # contact-point velocity, levers R (the difference delta/2 is negligible here)
-        wsum = [R * (a[6 + k] + b[6 + k]) for k in range(3)]
-        wxn = [wsum[1] * n[2] - wsum[2] * n[1], wsum[2] * n[0] - wsum[0] * n[2],
-               wsum[0] * n[1] - wsum[1] * n[0]]
-        vc = [vrel[k] - wxn[k] for k in range(3)]
-        vcn = sum(vc[k] * n[k] for k in range(3))
-        vct = math.sqrt(max(0.0, sum(x * x for x in vc) - vcn * vcn))
-        o.update({"lammps_contact_time": (step - touch_step) * 5e-11, "lammps_normal_speed_out": vn,
-                  "lammps_restitution": vn / ds["normal_speed_in"],
-                  "lammps_tangential_speed_out": vct,
-                  "lammps_spin_out": math.sqrt(sum(x * x for x in a[6:9]))})
-    res["oblique"] = o
+        # 3. fragmentation velocity, bisection over LAMMPS runs
+        lo, hi = 0.1, 1.0
+        for it in range(14):
+            mid = 0.5 * (lo + hi)
+            fr = lammps_pair(work, f"vfrag_{style}", 2 * R - d_equ, -mid, 4000, 4000, args.lmp,
+                             mat, style=style)
+            r, _, _ = split_state(fr[-1][1][1], fr[-1][1][2])
+            if r > 2 * R:
+                hi = mid
+            else:
+                lo = mid
+        vf_l = 0.5 * (lo + hi)
+        vf_d = ds_vf["v_frag_relative"]
+        sr["vfrag"] = {"dustsim": vf_d, "dustsim_bracket": ds_vf.get("bracket"),
+                       "lammps": vf_l, "lammps_bracket": [lo, hi], "rel_diff": vf_l / vf_d - 1}
+        ok &= abs(vf_l / vf_d - 1) < 2e-3
+
+        # 4. oblique collision with adhesion (tangential/rolling terms differ by design)
+        sep = math.sqrt(START ** 2 - off ** 2)
+        fr = lammps_pair(work, f"oblique_{style}", sep, 1.0, 2000, 1, args.lmp, mat, offset=off,
+                         style=style)
+        release = None
+        touch_step = None
+        for step, atoms in fr:
+            a, b = atoms[1], atoms[2]   # LAMMPS ids 1, 2 = dustsim grains 0, 1
+            r = math.sqrt(sum((a[k] - b[k]) ** 2 for k in range(3)))
+            if r < 2 * R:
+                if touch_step is None:
+                    touch_step = step
+            elif touch_step is not None:
+                release = (step, a, b)
+                break
+        o = {"offset": off, "lammps_stuck": release is None,
+             "dustsim": {k: ds_ob[k] for k in ("stuck", "normal_speed_in", "normal_speed_out",
+                                               "tangential_speed_out", "spin_out", "restitution",
+                                               "contact_time", "max_overlap")}}
+        if release:
+            step, a, b = release
+            d = [a[k] - b[k] for k in range(3)]
+            r = math.sqrt(sum(x * x for x in d))
+            n = [x / r for x in d]
+            vrel = [a[3 + k] - b[3 + k] for k in range(3)]
+            vn = sum(vrel[k] * n[k] for k in range(3))
+            # contact-point velocity, levers R (the difference delta/2 is negligible here)
+            wsum = [R * (a[6 + k] + b[6 + k]) for k in range(3)]
+            wxn = [wsum[1] * n[2] - wsum[2] * n[1], wsum[2] * n[0] - wsum[0] * n[2],
+                   wsum[0] * n[1] - wsum[1] * n[0]]
+            vc = [vrel[k] - wxn[k] for k in range(3)]
+            vcn = sum(vc[k] * n[k] for k in range(3))
+            vct = math.sqrt(max(0.0, sum(x * x for x in vc) - vcn * vcn))
+            o.update({"lammps_contact_time": (step - touch_step) * 5e-11,
+                      "lammps_normal_speed_out": vn,
+                      "lammps_restitution": vn / ds_ob["normal_speed_in"],
+                      "lammps_tangential_speed_out": vct,
+                      "lammps_spin_out": math.sqrt(sum(x * x for x in a[6:9]))})
+        sr["oblique"] = o
+
+    # 5. LIGGGHTS (optional): restitution (constant by construction) and the resting dimer
+    if args.liggghts:
+        lg = {"restitution": []}
+        for row in res["restitution"]:
+            v = row["v"]
+            fr = lammps_pair(work, f"lig_restitution_{v:g}", START, v, 6000, 6000, args.lmp,
+                             mat, adhesion=False, liggghts=args.liggghts)
+            r, vn, vt = split_state(fr[-1][1][1], fr[-1][1][2])
+            lg["restitution"].append({"v": v, "dustsim": row["dustsim"], "liggghts": vn / v})
+        fr = lammps_pair(work, "lig_dimer", 2 * R - d_equ, 0.0, 20000, 100, args.lmp, mat,
+                         liggghts=args.liggghts)
+        devs = []
+        for _, atoms in fr:
+            r, vn, vt = split_state(atoms[1], atoms[2])
+            devs.append((2 * R - r) - d_equ)
+        lg["dimer"] = {"max_abs_overlap_deviation": max(abs(d) for d in devs),
+                       "final_overlap": devs[-1] + d_equ}
+        lo, hi = 0.01, 1.0
+        for it in range(14):
+            mid = 0.5 * (lo + hi)
+            fr = lammps_pair(work, "lig_vfrag", 2 * R - d_equ, -mid, 4000, 4000, args.lmp, mat,
+                             liggghts=args.liggghts)
+            r, _, _ = split_state(fr[-1][1][1], fr[-1][1][2])
+            if r > 2 * R:
+                hi = mid
+            else:
+                lo = mid
+        lg["vfrag"] = 0.5 * (lo + hi)
+        res["liggghts"] = lg
 
     res["ok"] = bool(ok)
     if args.json:
@@ -231,26 +281,40 @@ def main():
         for row in res["restitution"]:
             print(f"  v = {row['v']:5g} m/s: dustsim {row['dustsim']:.5f}  LAMMPS "
                   f"{row['lammps']:.5f}  rel. diff {row['rel_diff']:+.1e}")
-        d = res["dimer"]
-        print(f"resting dimer at delta_equ = {d['equilibrium_overlap']:.4e} m, "
-              f"{d['steps']} steps: max |delta - delta_equ| = "
-              f"{d['max_overlap_deviation']:.2e} m ({d['max_overlap_deviation_rel']:.1e} rel), "
-              f"max speed {d['max_speed']:.1e} m/s, max spin {d['max_spin']:.1e} rad/s")
-        v = res["vfrag"]
-        print(f"v_frag (relative speed): dustsim {v['dustsim']:.5f}  LAMMPS {v['lammps']:.5f} "
-              f"(bracket {v['lammps_bracket'][0]:.5f}-{v['lammps_bracket'][1]:.5f}), "
-              f"rel. diff {v['rel_diff']:+.1e}")
-        o = res["oblique"]
-        dso = o["dustsim"]
-        print(f"oblique, adhesion on, 1 m/s, offset R (sin = 0.5), values at release:")
-        if o["lammps_stuck"]:
-            print("  LAMMPS: stuck within 2000 steps")
-        else:
-            for key, name in (("restitution", "normal restitution"),
-                              ("tangential_speed_out", "tangential contact-point speed [m/s]"),
-                              ("spin_out", "spin of grain 1 [rad/s]"),
-                              ("contact_time", "contact time [s] (LAMMPS: whole steps)")):
-                print(f"  {name}: dustsim {dso[key]:.4g}  LAMMPS {o['lammps_' + key]:.4g}")
+        for style in STYLES:
+            sr = res[style]
+            print(f"LAMMPS input with adhesion style {style} ({STYLE_NAMES[style]}):")
+            d = sr["dimer"]
+            print(f"  resting dimer at delta_equ = {d['equilibrium_overlap']:.4e} m, "
+                  f"{d['steps']} steps: max |delta - delta_equ| = "
+                  f"{d['max_overlap_deviation']:.2e} m ({d['max_overlap_deviation_rel']:.1e} rel), "
+                  f"max speed {d['max_speed']:.1e} m/s, max spin {d['max_spin']:.1e} rad/s")
+            v = sr["vfrag"]
+            print(f"  v_frag (relative speed): dustsim {v['dustsim']:.5f}  LAMMPS {v['lammps']:.5f} "
+                  f"(bracket {v['lammps_bracket'][0]:.5f}-{v['lammps_bracket'][1]:.5f}), "
+                  f"rel. diff {v['rel_diff']:+.1e}")
+            o = sr["oblique"]
+            dso = o["dustsim"]
+            print("  oblique, adhesion on, 1 m/s, offset R (sin = 0.5), values at release:")
+            if o["lammps_stuck"]:
+                print("    LAMMPS: stuck within 2000 steps")
+            else:
+                for key, nm in (("restitution", "normal restitution"),
+                                ("tangential_speed_out", "tangential contact-point speed [m/s]"),
+                                ("spin_out", "spin of grain 1 [rad/s]"),
+                                ("contact_time", "contact time [s] (LAMMPS: whole steps)")):
+                    print(f"    {nm}: dustsim {dso[key]:.4g}  LAMMPS {o['lammps_' + key]:.4g}")
+        if "liggghts" in res:
+            lg = res["liggghts"]
+            print("LIGGGHTS (hertz + constant-restitution damping + sjkr cohesion):")
+            for row in lg["restitution"]:
+                print(f"  restitution, no adhesion, v = {row['v']:5g} m/s: dustsim "
+                      f"{row['dustsim']:.5f}  LIGGGHTS {row['liggghts']:.5f}")
+            d = lg["dimer"]
+            print(f"  resting dimer: final overlap {d['final_overlap']:.4e} m (dustsim "
+                  f"{d_equ:.4e}), max |deviation| {d['max_abs_overlap_deviation']:.2e} m")
+            print(f"  v_frag (relative): LIGGGHTS {lg['vfrag']:.4f} m/s, dustsim "
+                  f"{res['dmt']['vfrag']['dustsim']:.4f} m/s")
         print("OK" if ok else "FAILED")
     if not args.workdir:
         shutil.rmtree(work, ignore_errors=True)

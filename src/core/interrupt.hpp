@@ -1,0 +1,32 @@
+#pragma once
+// SIGINT and SIGTERM ask a long run to stop cleanly: the handler only records
+// the signal; the step loop polls it, writes a checkpoint and unwinds with
+// Interrupted, which main() turns into a message and exit status 128 + signal.
+#include <stdexcept>
+#include <string>
+
+namespace dustsim {
+
+void install_interrupt_handlers();
+// The signal received (SIGINT, SIGTERM), or 0.
+int interrupt_signal();
+// For tests: forget a received signal.
+void clear_interrupt();
+
+class Interrupted : public std::runtime_error {
+ public:
+  Interrupted(int signal, const std::string& what) : std::runtime_error(what), signal_(signal) {}
+  int signal() const { return signal_; }
+
+ private:
+  int signal_;
+};
+
+// A run stopped because its state became unphysical (non-finite values,
+// overlaps beyond any physical bound, energy growing): the message says where.
+class SimulationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace dustsim

@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# A table of bad inputs to the command line: each must exit with the expected
+# status (2 for input errors, CLI11's own codes for malformed options) and a
+# message naming the problem; none may crash.
+# Usage: bad_inputs.sh DUSTSIM WORK_DIR
+set -uo pipefail
+dustsim=$1
+work=$2
+rm -rf "$work"
+mkdir -p "$work/empty-run"
+cd "$work"
+
+# Files to feed in.
+printf '%b' '[collision\nspeed = 3\n' > bad-syntax.toml
+printf '%b' '[collision]\nspeed = "fast"\n' > bad-type.toml
+printf '%b' '[colision]\nspeed = 3\n' > unknown-table.toml
+printf '%b' '' > empty.grains
+printf '%b' 'hello\n' > text.grains
+printf '%b' '# dustsim-grains 1\n# {"kind":"state","n":1,"density":2000,"box":1e-4}\n# columns: id origin radius x y z vx vy vz wx wy wz\n0 0 7.6e-7 nan 0 0 0 0 0 0 0 0\n' > nan.grains
+printf '%b' '# dustsim-grains 1\n# {"kind":"state","n":1,"density":2000}\n# columns: id origin radius x y z vx vy vz wx wy wz\n0 0 7.6e-7 0 0 0 0 0 0 0 0 0\n' > nobox.grains
+printf '%b' '[study]\nname = "x"\n[vary]\nv = 3\n' > bad-study.toml
+printf '%b' '[study]\nname = "x"\n[vary]\nb = [0.0, 1.5]\n' > bad-study-value.toml
+printf '%b' '[study]\nname = "x"\n[vary]\nv = [1.0]\n' > noquick-study.toml
+
+count=0
+failures=0
+# check STATUS MESSAGE ARGS...
+check() {
+  local expected=$1 message=$2
+  shift 2
+  local output status=0
+  output=$(timeout 60 "$dustsim" "$@" 2>&1) || status=$?
+  count=$((count + 1))
+  if [ "$status" -ne "$expected" ]; then
+    echo "FAIL: dustsim $*: exit $status, expected $expected: $output"
+    failures=$((failures + 1))
+  elif [[ "$output" != *"$message"* ]]; then
+    echo "FAIL: dustsim $*: message lacks '$message': $output"
+    failures=$((failures + 1))
+  fi
+}
+
+check 2 'material.youngs_modulus = -5: must be > 0' 'material' '--set' 'material.youngs_modulus=-5'
+check 2 'material.poisson_ratio = 0.5: must be in [0, 0.5)' 'material' '--set' 'material.poisson_ratio=0.5'
+check 2 'material.grain_radius = 0: must be > 0' 'material' '--set' 'material.grain_radius=0'
+check 2 'material.density = nan: must be a finite number' 'material' '--set' 'material.density=nan'
+check 2 'model.time_step = 0: must be > 0' 'collide' '--set' 'dt=0'
+check 2 'model.time_step = 2e-09: must be <=' 'collide' '--set' 'dt=2e-9'
+check 2 'model.friction_regularization = 2: must be in [0, 1)' 'material' '--set' 'model.friction_regularization=2'
+check 2 'collision.speed = 0: must be > 0' 'collide' '--set' 'v=0'
+check 2 'collision.impact_parameter = -0.1: must be in [0, 1)' 'collide' '--set' 'b=-0.1'
+check 2 'collision.filling_factor = 0.74: must be in (0, 0.74)' 'collide' '--set' 'phi=0.74'
+check 2 'collision.grains = 0: must be >= 1' 'collide' '--set' 'n=0'
+check 2 'collision.duration = -1: must be > 0' 'collide' '--set' 't_end=-1'
+check 2 'collision.box = 1e-05: must be larger than the two clusters' 'collide' '--set' 'box=1e-5' '--set' 'n=100' '--out' 'x'
+check 2 'engine.threads = -2' 'collide' '--set' 'threads=-2'
+check 2 'engine.skin = 0: must be > 0' 'collide' '--set' 'skin=0'
+check 2 'output.thermo_every = 0: must be >= 1' 'collide' '--set' 'output.thermo_every=0'
+check 2 'output.image_size = 5: must be in [16, 8192]' 'collide' '--set' 'output.image_size=5'
+check 2 'did you mean collision.speed' 'collide' '--set' 'collision.sped=2'
+check 2 'did you mean collision' 'collide' '--config' 'unknown-table.toml'
+check 2 'collision.speed = '\''fast'\'': must be a number' 'collide' '--config' 'bad-type.toml'
+check 2 'config file bad-syntax.toml = line' 'collide' '--config' 'bad-syntax.toml'
+check 2 'expected key=value' 'collide' '--set' 'speed'
+check 2 'not a valid TOML value' 'collide' '--set' 'v=[1,'
+check 2 'must be an integer' 'collide' '--set' 'seed=1.5'
+check 2 'collision.seed = -3: must be >= 0' 'collide' '--set' 'seed=-3'
+check 2 'give both cluster files or neither' 'collide' '--set' 'collision.cluster_b="a.grains"'
+check 2 'unknown preset; valid presets: silica' 'material' '--preset' 'basalt'
+check 2 'not a dustsim grain file' 'analyze' 'empty.grains'
+check 2 'not a dustsim grain file' 'analyze' 'text.grains'
+check 2 'column 4 is not finite' 'analyze' 'nan.grains'
+check 2 'a state file needs a positive "box"' 'analyze' 'nobox.grains'
+check 2 'cannot be opened' 'grow' '--in' 'missing.grains'
+check 2 'vary.v = 3: must be a non-empty array' 'sweep' 'bad-study.toml' '--out' 's1'
+check 2 'collision.impact_parameter = 1.5' 'sweep' 'bad-study-value.toml' '--out' 's2'
+check 2 'has no [quick] section' 'sweep' 'noquick-study.toml' '--quick' '--out' 's3'
+check 2 'has no manifest.json' 'report' 'empty-run'
+check 2 'is not a run folder' 'collide' '--resume' 'empty-run'
+check 2 '--steps = -1: must be >= 0' 'run' 'nan.grains' '--steps' '-1'
+check 2 'impact offset must be in [0, 2 R)' 'pair' '--v' '1' '--b' '-1e-7'
+check 109 'The following argument was not expected' 'pair' '--v' '1' '--bogus'
+check 104 'Could not convert' 'pair' '--v' 'fast'
+
+echo "$count bad inputs, $failures failures"
+[ "$failures" -eq 0 ]

@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# Checkpoint and restart of `dustsim collide`:
+#  1. a run killed with SIGKILL after a checkpoint, then resumed, ends with the
+#     same final state (bit for bit) and the same time series as an
+#     uninterrupted run, with one thread and with two;
+#  2. SIGTERM makes a run write a checkpoint and exit with status 143 and a
+#     message; resuming it also ends identically.
+# Usage: resume_test.sh DUSTSIM WORK_DIR
+set -euo pipefail
+dustsim=$1
+work=$2
+rm -rf "$work"
+mkdir -p "$work"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+settings=(--set n=150 --set t_end=6e-6 --set box=2e-4 --set v=10 --set seed=4 --set output.thermo_every=1000
+          --set output.checkpoint_every=4000 --set output.pictures=false --set output.dumps=false --quiet)
+
+wait_for_checkpoint() {
+  for _ in $(seq 1 1000); do
+    [ -s "$1/checkpoint.bin" ] && return 0
+    sleep 0.01
+  done
+  return 1
+}
+
+same_run() {  # reference folder, resumed folder
+  cmp -s "$1/final.grains" "$2/final.grains" || fail "$2: final state differs from the uninterrupted run"
+  cmp -s "$1/timeseries.csv" "$2/timeseries.csv" || fail "$2: time series differs from the uninterrupted run"
+  grep -q '"resumed_from_step": [1-9]' "$2/results.json" || fail "$2: results.json does not record the resume"
+}
+
+for threads in 1 2; do
+  ref="$work/ref-$threads"
+  "$dustsim" collide "${settings[@]}" --set threads=$threads --out "$ref" > /dev/null
+
+  # SIGKILL: nothing gets a chance to run; the last checkpoint must do.
+  killed="$work/killed-$threads"
+  "$dustsim" collide "${settings[@]}" --set threads=$threads --out "$killed" > /dev/null &
+  pid=$!
+  wait_for_checkpoint "$killed" || fail "no checkpoint appeared"
+  kill -9 "$pid" 2>/dev/null || true
+  wait "$pid" 2>/dev/null || true
+  [ ! -e "$killed/results.json" ] || fail "the run finished before it was killed: make it longer"
+  "$dustsim" collide --resume "$killed" --quiet > /dev/null
+  same_run "$ref" "$killed"
+done
+
+# SIGTERM: a clean stop with a fresh checkpoint.
+term="$work/term"
+"$dustsim" collide "${settings[@]}" --set threads=1 --set output.checkpoint_every=0 --out "$term" > /dev/null 2> "$work/term.err" &
+pid=$!
+for _ in $(seq 1 1000); do [ -s "$term/timeseries.csv" ] && [ "$(wc -l < "$term/timeseries.csv")" -ge 4 ] && break; sleep 0.01; done
+kill -TERM "$pid"
+status=0
+wait "$pid" || status=$?
+[ "$status" -eq 143 ] || fail "SIGTERM: exit status $status, expected 143"
+grep -q "checkpoint written" "$work/term.err" || fail "SIGTERM: no message: $(cat "$work/term.err")"
+[ -s "$term/checkpoint.bin" ] || fail "SIGTERM: no checkpoint"
+"$dustsim" collide --resume "$term" --quiet > /dev/null
+same_run "$work/ref-1" "$term"
+
+# Resuming with other settings is refused; a corrupt checkpoint is an error, not a crash.
+if "$dustsim" collide --resume "$term" --set v=3 > "$work/err.txt" 2>&1; then fail "--resume with --set accepted"; fi
+grep -q "config.toml" "$work/err.txt" || fail "unclear --resume error"
+printf 'garbage' > "$term/checkpoint.bin"
+status=0
+"$dustsim" collide --resume "$term" > "$work/err.txt" 2>&1 || status=$?
+[ "$status" -eq 2 ] || fail "corrupt checkpoint: exit status $status, expected 2"
+grep -q "not a dustsim checkpoint" "$work/err.txt" || fail "corrupt checkpoint: unclear message"
+echo "resume tests passed"
