@@ -13,7 +13,7 @@ packages=(
   nlohmann-json3-dev                             # JSON results
   libfmt-dev                                     # formatting (g++ 12 has no <format>)
   libpng-dev                                     # PNG pictures
-  libomp-dev                                     # OpenMP runtime for clang builds
+  clang libclang-rt-14-dev libomp-dev            # clang builds: fuzzers, sanitizers, LLVM OpenMP
   python3 python3-numpy python3-matplotlib       # plots (scripts/)
   openmpi-bin                                    # mpirun for distributed sweeps (tested)
 )

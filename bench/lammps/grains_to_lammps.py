@@ -86,7 +86,7 @@ def load_material(path):
     return mat
 
 
-def mapping(mat, radius, density, dt):
+def mapping(mat, radius, density, dt, tangential_factor=0.5):
     """LAMMPS pair_granular coefficients that reproduce dustsim's law for two
     like grains of this radius and density.  Returns a dict (SI units)."""
     Y, nu = mat["youngs_modulus"], mat["poisson_ratio"]
@@ -112,9 +112,11 @@ def mapping(mat, radius, density, dt):
     eta_n0 = 4.0 / 3.0 * M * A / m_eff
     # tangential linear_nohistory: F_t = min(x_t * eta_n0 * a * m_eff |v_t|, mu Fn*)
     # with Fn* = |F_Hertz + F_pulloff|; dustsim: min(c m_pair/dt |v_t|, G pi a^2/2).
-    # Both are matched at the equilibrium overlap (a = a_equ, Fn* = 2 f_adh).
+    # Both are matched at the equilibrium overlap (a = a_equ, Fn* = 2 f_adh), the
+    # damping times tangential_factor (default 0.5: at the full value the
+    # compacted state blows up in LAMMPS within ~160 steps, README.md).
     eta_t = c * m_pair / dt
-    x_t = eta_t / (eta_n0 * a_equ * m_eff)
+    x_t = tangential_factor * eta_t / (eta_n0 * a_equ * m_eff)
     f_slide_equ = 0.5 * G * math.pi * a_equ ** 2
     mu_t = f_slide_equ / (2.0 * f_adh)
     # rolling sds: torque = R_red n x f_r, f_r = -k_R s - g_R R_red (w_rel x n),
@@ -140,7 +142,7 @@ def mapping(mat, radius, density, dt):
     mu_t_tab = f_slide_equ / f_adh
     mu_R_tab = D_r / (R_red * f_adh)
     mu_tw_tab = D_t_equ / f_adh
-    marshall_damp_equ = 0.5 * eta_t * a_equ ** 2
+    marshall_damp_equ = 0.5 * tangential_factor * eta_t * a_equ ** 2
     marshall_cap_equ = 2.0 / 3.0 * a_equ * mu_t * 2.0 * f_adh
     # LIGGGHTS (pair gran model hertz tangential history cohesion sjkr
     # rolling_friction cdt): Hertz with Y* = M and a damping set by a constant
@@ -165,7 +167,7 @@ def mapping(mat, radius, density, dt):
         "reduced_modulus": M, "shear_modulus": G, "adhesion_force": f_adh,
         "equilibrium_overlap": delta_equ, "contact_radius_equ": a_equ,
         "E": Y, "poisson": nu, "cohesion": gamma, "eta_n0": eta_n0,
-        "eta_t": eta_t, "tangential_xgammat": x_t, "tangential_mu": mu_t,
+        "eta_t": eta_t, "tangential_factor": tangential_factor, "tangential_xgammat": x_t, "tangential_mu": mu_t,
         "sliding_cap_equ": f_slide_equ,
         "eta_r": eta_r, "rolling_kR": k_R, "rolling_gammaR": g_R, "rolling_muR": mu_R,
         "rolling_cap": D_r,
@@ -346,6 +348,9 @@ def main():
     ap.add_argument("--twisting", choices=("sds", "marshall", "none"), default="sds",
                     help="twisting law (marshall gives NaN with linear_nohistory: README.md)")
     ap.add_argument("--rolling", choices=("sds", "none"), default="sds")
+    ap.add_argument("--tangential-factor", type=float, default=0.5,
+                    help="LAMMPS tangential damping over dustsim's eta_t at delta_equ "
+                         "(default 0.5; 1 is unstable in LAMMPS on compacted states)")
     ap.add_argument("--adhesion-style", choices=("dmt", "table"), default="dmt",
                     help="dmt: cohesion inside pair granular (DMT); table: hertz/material "
                          "plus a tabulated constant adhesion (pair_style hybrid/overlay)")
@@ -373,7 +378,7 @@ def main():
         radius = sum(radii) / len(radii)
         print("warning: grains of unequal radius; the coefficients are matched "
               f"for the mean radius {radius:g} m", file=sys.stderr)
-    mp = mapping(mat, radius, density, dt)
+    mp = mapping(mat, radius, density, dt, args.tangential_factor)
     if args.data:
         write_data(args.data, meta, rows, box)
     if args.input:

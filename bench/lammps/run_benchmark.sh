@@ -51,7 +51,7 @@ while [ $# -gt 0 ]; do
     --fresh) FRESH=1; shift ;;
     --binsize) BINSIZE=$2; shift 2 ;;
     --no-checks) CHECKS=0; shift ;;
-    -h|--help) sed -n '2,24p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,23p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) echo "unknown option $1 (see --help)" >&2; exit 2 ;;
     *)
       if ! [[ "$1" =~ ^[0-9]+$ ]]; then echo "expected a number, got '$1'" >&2; exit 2; fi

@@ -31,5 +31,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& checkpoint);
 // Throws InputError naming the file and the problem: wrong magic, truncation,
 // a checksum mismatch, inconsistent sizes, non-finite values.
 Checkpoint read_checkpoint(const std::string& path);
+// The same from the file's bytes; `name` names the source in messages.
+Checkpoint parse_checkpoint(const std::string& bytes, const std::string& name);
 
 }  // namespace dustsim

@@ -45,6 +45,10 @@ void write_grain_file(const std::string& path, nlohmann::json metadata, const Pa
 GrainFile read_grain_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError("grain file", path, "cannot be opened");
+  return read_grain_stream(in, path);
+}
+
+GrainFile read_grain_stream(std::istream& in, const std::string& path) {
   std::string line;
   if (!std::getline(in, line) || line.rfind(kMagic, 0) != 0)
     fail(path, 1, "not a dustsim grain file (expected '# dustsim-grains 1')");

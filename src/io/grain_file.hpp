@@ -10,6 +10,7 @@
 // gives the same bits. Mass and moment of inertia follow from radius and density.
 // "kind" is "cluster" (a grown cluster, centred, at rest) or "state" (a snapshot
 // of a run: also "time", "step", "box"). Further metadata keys are kept.
+#include <istream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -32,5 +33,7 @@ void write_grain_file(const std::string& path, nlohmann::json metadata, const Pa
 // malformed: wrong magic or version, bad JSON, a row with too few or
 // non-finite numbers, a count that disagrees with "n", duplicate ids.
 GrainFile read_grain_file(const std::string& path);
+// The same from a stream; `name` names the source in messages.
+GrainFile read_grain_stream(std::istream& in, const std::string& name);
 
 }  // namespace dustsim

@@ -301,7 +301,7 @@ def main():
             else:
                 for key, nm in (("restitution", "normal restitution"),
                                 ("tangential_speed_out", "tangential contact-point speed [m/s]"),
-                                ("spin_out", "spin of grain 1 [rad/s]"),
+                                ("spin_out", "spin of grain 0 (LAMMPS id 1) [rad/s]"),
                                 ("contact_time", "contact time [s] (LAMMPS: whole steps)")):
                     print(f"    {nm}: dustsim {dso[key]:.4g}  LAMMPS {o['lammps_' + key]:.4g}")
         if "liggghts" in res:

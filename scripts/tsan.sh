@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# ThreadSanitizer on the threaded code: the OpenMP engine (clang with LLVM's
+# libomp and its TSan tool, archer) and the sweep's job threads, in short runs.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh
+cmake --preset tsan
+cmake --build --preset tsan --target dustsim dustsim_tests
+archer=$(ls /usr/lib/llvm-*/lib/libarcher.so 2>/dev/null | head -n 1 || true)
+[ -n "$archer" ] && export OMP_TOOL_LIBRARIES="$archer"
+export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
+build/tsan/dustsim_tests --gtest_filter='Invariance.ThreadCount:CollisionJob.*:Checkpoint.*'
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+build/tsan/dustsim collide --set n=600 --set t_end=5e-8 --set threads=2 --set output.pictures=false --out "$work/run" --quiet
+build/tsan/dustsim sweep tests/sweep/tiny-study.toml --parallel 2 --out "$work/sweep" > /dev/null
+echo "tsan: no data races reported"
