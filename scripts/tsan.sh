@@ -8,7 +8,8 @@ cmake --preset tsan
 cmake --build --preset tsan --target dustsim dustsim_tests
 archer=$(ls /usr/lib/llvm-*/lib/libarcher.so 2>/dev/null | head -n 1 || true)
 [ -n "$archer" ] && export OMP_TOOL_LIBRARIES="$archer"
-export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
+# libomp is not built with TSan: tests/tsan.supp ignores the locks it takes itself.
+export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tests/tsan.supp"
 build/tsan/dustsim_tests --gtest_filter='Invariance.ThreadCount:CollisionJob.*:Checkpoint.*'
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
