@@ -4,7 +4,6 @@
 #include <filesystem>
 
 #include "common.hpp"
-#include "core/error.hpp"
 #include "experiments/collision_job.hpp"
 #include "io/atomic_file.hpp"
 #include "io/grain_file.hpp"
@@ -25,8 +24,7 @@ void register_analyze(CLI::App& app) {
   cmd->callback([opts] {
     const Config c = load(opts->common);
     const GrainFile f = read_grain_file(opts->state);
-    const double box = f.metadata.value("box", 0.0);
-    if (!(box > 0)) throw InputError("grain file " + opts->state, "box", "a state file needs a positive \"box\"");
+    const double box = state_box(f, opts->state);
     const auto step = f.metadata.value("step", std::uint64_t{0});
     const double time = f.metadata.value("time", 0.0);
     if (!opts->out.empty()) std::filesystem::create_directories(opts->out);

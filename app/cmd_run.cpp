@@ -27,8 +27,7 @@ void register_run(CLI::App& app) {
     if (opts->steps < 0) throw InputError("--steps", std::to_string(opts->steps), "must be >= 0");
     const Config c = load(opts->common);
     GrainFile f = read_grain_file(opts->state);
-    const double box = f.metadata.value("box", 0.0);
-    if (!(box > 0)) throw InputError("grain file " + opts->state, "box", "a state file needs a positive \"box\"");
+    const double box = state_box(f, opts->state);
     SimulationSettings engine = c.engine;
     engine.time_step = c.model.time_step;
     const std::size_t grains = f.particles.size();

@@ -42,6 +42,13 @@ void write_grain_file(const std::string& path, nlohmann::json metadata, const Pa
   });
 }
 
+double state_box(const GrainFile& file, const std::string& path) {
+  const auto& box = file.metadata.contains("box") ? file.metadata["box"] : nlohmann::json();
+  if (!box.is_number() || !(box.get<double>() > 0))
+    throw InputError("grain file " + path, "box", "a state file needs a positive \"box\" in its metadata");
+  return box.get<double>();
+}
+
 GrainFile read_grain_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError("grain file", path, "cannot be opened");

@@ -29,6 +29,10 @@ struct GrainFile {
 // Writes atomically; metadata "n" and "version" are set from the data.
 void write_grain_file(const std::string& path, nlohmann::json metadata, const Particles& particles);
 
+// The periodic box side of a state file ("box" in its metadata); throws
+// InputError naming the file if it is missing or not positive.
+double state_box(const GrainFile& file, const std::string& path);
+
 // Throws InputError naming the file, the line and the problem for anything
 // malformed: wrong magic or version, bad JSON, a row with too few or
 // non-finite numbers, a count that disagrees with "n", duplicate ids.

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "core/error.hpp"
+#include "support/temp_path.hpp"
 #include "core/interrupt.hpp"
 #include "engine/guards.hpp"
 #include "io/checkpoint.hpp"
@@ -14,9 +15,7 @@
 namespace dustsim {
 namespace {
 
-std::string temp_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("dustsim-test-" + name)).string();
-}
+using test::temp_path;
 
 Simulation clump_sim() {
   const ModelSettings s;

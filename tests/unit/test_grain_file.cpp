@@ -5,14 +5,13 @@
 #include <fstream>
 
 #include "core/error.hpp"
+#include "support/temp_path.hpp"
 #include "io/grain_file.hpp"
 
 namespace dustsim {
 namespace {
 
-std::string temp_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("dustsim-test-" + name)).string();
-}
+using test::temp_path;
 
 Particles sample() {
   Particles p;
