@@ -14,7 +14,17 @@ trap 'rm -rf "$scratch"' EXIT
 for target in config grain_file checkpoint; do
   mkdir -p "$scratch/$target"
   echo "fuzzing $target for $seconds s"
+  status=0
   build/asan/fuzz_$target "$scratch/$target" "tests/fuzz/corpus/$target" -max_total_time="$seconds" \
-    -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$scratch/" 2>&1 | tail -n 4
-  [ "${PIPESTATUS[0]}" -eq 0 ] || { echo "fuzz_$target found a crash"; ls "$scratch"; exit 1; }
+    -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$scratch/" > "$scratch/$target.log" 2>&1 ||
+    status=$?
+  if [ "$status" -ne 0 ]; then
+    echo "fuzz_$target failed (status $status):"
+    grep -E -A 12 "ERROR|runtime error|deadly signal|timeout|out-of-memory" "$scratch/$target.log" | head -n 40
+    for crash in "$scratch"/crash-* "$scratch"/timeout-* "$scratch"/oom-*; do
+      [ -e "$crash" ] && { echo "input ($crash), base64:"; base64 "$crash" | head -n 20; }
+    done
+    exit 1
+  fi
+  tail -n 5 "$scratch/$target.log"
 done

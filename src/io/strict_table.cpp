@@ -1,6 +1,7 @@
 #include "io/strict_table.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -97,8 +98,9 @@ void StrictTable::read(const std::string& key, long long& out) {
     return;
   }
   if (n->is_floating_point()) {
+    // A whole number written as a float (2e3) is accepted if a long long holds it.
     const double d = *n->value<double>();
-    if (d == static_cast<double>(static_cast<long long>(d))) {
+    if (std::isfinite(d) && d == std::floor(d) && std::abs(d) < 9.2e18) {
       out = static_cast<long long>(d);
       return;
     }

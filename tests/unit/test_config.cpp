@@ -93,6 +93,9 @@ TEST(Config, CollisionAliases) {
   EXPECT_NE(error_of("", {"n=0"}).find("collision.grains = 0"), std::string::npos);
   EXPECT_NE(error_of("", {"threads=-1"}).find("engine.threads = -1"), std::string::npos);
   EXPECT_NE(error_of("", {"n=2.5"}).find("must be an integer"), std::string::npos);
+  // Found by fuzz_config: a huge float where an integer belongs must not overflow the cast.
+  EXPECT_NE(error_of("", {"seed=5e54"}).find("must be an integer"), std::string::npos);
+  EXPECT_EQ(from_string("", {"n=2e3"}).collision.grains, 2000u);
   EXPECT_NE(error_of("", {"collision.cluster_a=\"a.grains\""}).find("give both cluster files or neither"),
             std::string::npos);
   EXPECT_NE(error_of("", {"output.snapshot_times=3"}).find("must be an array"), std::string::npos);
