@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -81,8 +82,10 @@ GrainFile read_grain_stream(std::istream& in, const std::string& path) {
   if (!std::getline(in, line) || line != kColumns) fail(path, 3, std::string("expected '") + kColumns + "'");
   if (n > (std::size_t{1} << 31)) fail(path, 2, "\"n\" is implausibly large");
 
-  file.particles.reserve(n);
-  std::vector<char> seen(n, 0);
+  // Memory follows the rows actually present, never the header's claim (a
+  // corrupt "n" must not allocate gigabytes).
+  file.particles.reserve(std::min<std::size_t>(n, 1u << 16));
+  std::vector<std::pair<std::uint32_t, std::size_t>> ids;  // (id, line) to find duplicates at the end
   std::size_t line_no = 3;
   double v[kColumnCount];
   while (std::getline(in, line)) {
@@ -101,9 +104,8 @@ GrainFile read_grain_stream(std::istream& in, const std::string& path) {
     if (*s != '\0') fail(path, line_no, "unexpected text after the 12 columns");
     if (v[0] < 0 || v[0] >= static_cast<double>(n) || v[0] != std::floor(v[0]))
       fail(path, line_no, fmt::format("id {} must be an integer in [0, n)", v[0]));
-    const auto id = static_cast<std::size_t>(v[0]);
-    if (seen[id]) fail(path, line_no, fmt::format("duplicate id {}", id));
-    seen[id] = 1;
+    const auto id = static_cast<std::uint32_t>(v[0]);
+    ids.emplace_back(id, line_no);
     if (v[1] < 0 || v[1] > 255 || v[1] != std::floor(v[1]))
       fail(path, line_no, "origin must be an integer in [0, 255]");
     if (!(v[2] > 0)) fail(path, line_no, "radius must be positive");
@@ -113,6 +115,9 @@ GrainFile read_grain_stream(std::istream& in, const std::string& path) {
   }
   if (file.particles.size() != n)
     fail(path, line_no, fmt::format("the file ends after {} of n = {} grains (truncated?)", file.particles.size(), n));
+  std::sort(ids.begin(), ids.end());
+  for (std::size_t k = 1; k < ids.size(); ++k)
+    if (ids[k].first == ids[k - 1].first) fail(path, ids[k].second, fmt::format("duplicate id {}", ids[k].first));
   return file;
 }
 
