@@ -160,9 +160,13 @@ ReportSummary write_report(const std::string& study_dir) {
     max_size = std::max(max_size, 2 * r.n);
   }
 
-  // by_vb.csv
+  // by_vb.csv: statistics over seeds, computed once per point for every table.
+  struct PointStats {
+    std::size_t runs;
+    double n_s, n_s_sem, x, x_sem, phi, phi_sem, sticking_fraction;
+  };
+  std::map<Point, PointStats> stats;
   text = "n,v,b,runs,n_s_mean,n_s_sem,x_mean,x_sem,filling_factor_mean,filling_factor_sem,sticking_fraction\n";
-  std::map<Point, std::pair<double, double>> filling;  // mean, sem
   for (const auto& [p, g] : groups) {
     std::vector<double> ns, x, phi;
     double sticking = 0;
@@ -172,10 +176,11 @@ ReportSummary write_report(const std::string& study_dir) {
       phi.push_back(r->result["filling_factor"].get<double>());
       sticking += r->result["outcome"] == "sticking";
     }
-    filling[p] = {mean(phi), sem(phi)};
+    const PointStats& st = stats[p] = {g.size(),  mean(ns),  sem(ns),  mean(x), sem(x),
+                                       mean(phi), sem(phi), sticking / static_cast<double>(g.size())};
     text += fmt::format("{},{:g},{:g},{},{:.6g},{:.3g},{:.6g},{:.3g},{:.6g},{:.3g},{:.6g}\n", std::get<0>(p),
-                        std::get<1>(p), std::get<2>(p), g.size(), mean(ns), sem(ns), mean(x), sem(x), mean(phi),
-                        sem(phi), sticking / static_cast<double>(g.size()));
+                        std::get<1>(p), std::get<2>(p), st.runs, st.n_s, st.n_s_sem, st.x, st.x_sem, st.phi,
+                        st.phi_sem, st.sticking_fraction);
   }
   write_text_atomically(path("by_vb.csv"), text);
 
@@ -189,9 +194,9 @@ ReportSummary write_report(const std::string& study_dir) {
     const std::vector<double> w = area_weights(bs);
     double m = 0, var = 0;
     for (std::size_t k = 0; k < bs.size(); ++k) {
-      const auto& [fm, fs] = filling[{nv.first, nv.second, bs[k]}];
-      m += w[k] * fm;
-      var += w[k] * w[k] * fs * fs;
+      const PointStats& st = stats[{nv.first, nv.second, bs[k]}];
+      m += w[k] * st.phi;
+      var += w[k] * w[k] * st.phi_sem * st.phi_sem;
     }
     text += fmt::format("{},{:g},{:.6g},{:.3g}\n", nv.first, nv.second, m, std::sqrt(var));
   }
@@ -303,19 +308,10 @@ ReportSummary write_report(const std::string& study_dir) {
                       s["contacts"].get<double>(), s["v_sound"].get<double>(), s["initial_filling_factor"].get<double>(),
                       s["v_restructure"].get<double>(), s["v_max_compaction"].get<double>(), s["v_disruption"].get<double>());
   md += "\n| N | v (m/s) | b/R | runs | N_s | X | filling factor | sticking |\n|---|---|---|---|---|---|---|---|\n";
-  for (const auto& [p, g] : groups) {
-    std::vector<double> ns, x;
-    double sticking = 0;
-    for (const Run* r : g) {
-      ns.push_back(r->result["n_s"].get<double>());
-      x.push_back(r->result["x"].get<double>());
-      sticking += r->result["outcome"] == "sticking";
-    }
-    const auto& [fm, fs] = filling[p];
+  for (const auto& [p, st] : stats)
     md += fmt::format("| {} | {:g} | {:g} | {} | {:.3f} +- {:.3f} | {:.3f} +- {:.3f} | {:.4f} +- {:.4f} | {:.0f} % |\n",
-                      std::get<0>(p), std::get<1>(p), std::get<2>(p), g.size(), mean(ns), sem(ns), mean(x), sem(x), fm,
-                      fs, 100.0 * sticking / static_cast<double>(g.size()));
-  }
+                      std::get<0>(p), std::get<1>(p), std::get<2>(p), st.runs, st.n_s, st.n_s_sem, st.x, st.x_sem,
+                      st.phi, st.phi_sem, 100.0 * st.sticking_fraction);
   md += "\nErrors are standard errors of the mean over seeds (random cluster pairs and rotations).\n"
         "Tables: runs.csv, by_vb.csv, filling_bavg.csv, fragments.csv, tau.csv, constants.json.\n";
   write_text_atomically(path("summary.md"), md);
