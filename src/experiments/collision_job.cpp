@@ -112,8 +112,11 @@ class JobObserver : public CollisionObserver {
   void on_thermo(const Simulation& sim, const ThermoRow& row) override {
     check_health(sim, ctx_.initial_energy, ctx_.initial_kinetic);
     series_.append(row);
+    last_row_ = row;
     if (options_.progress) options_.progress(row, total_);
   }
+  // The row of the last thermo call (the run always ends with one).
+  const ThermoRow& last_row() const { return last_row_; }
   void on_snapshot(const Simulation& sim, double time) override {
     const CollisionOutcome o = analyze_outcome(sim.particles(), sim.box(), sim.contact_pairs());
     write_snapshot_files(dir_, fmt::format("snapshot-{:09d}", sim.steps()), sim.particles(), sim.box(), sim.steps(),
@@ -147,6 +150,7 @@ class JobObserver : public CollisionObserver {
   std::uint64_t total_;
   TimeSeriesWriter series_;
   Clock::time_point last_checkpoint_;
+  ThermoRow last_row_;
 };
 
 nlohmann::json setup_json(const CollisionSetup& setup, std::uint64_t master_seed) {
@@ -243,10 +247,14 @@ nlohmann::json run_collision_job(const Config& config, const JobOptions& options
   const RunSchedule schedule = make_schedule(config, ctx.initial_energy);
 
   const auto run_start = Clock::now();
+  ThermoRow last;
   {
     JobObserver observer(dir, config, options, ctx, schedule.total_steps, options.resume, resumed_from);
     run_collision(*sim, schedule, observer);
+    last = observer.last_row();
   }
+  // Only a run resumed from a checkpoint taken at its very last step has no final row.
+  if (last.step != sim->steps()) last = thermo_row(*sim, schedule.initial_energy);
   const double run_seconds = std::chrono::duration<double>(Clock::now() - run_start).count();
 
   write_grain_file(path_in(dir, "final.grains"), state_metadata(*sim, config.material), sim->particles());
@@ -262,7 +270,6 @@ nlohmann::json run_collision_job(const Config& config, const JobOptions& options
   }
 
   nlohmann::json result = to_json(outcome);
-  const ThermoRow last = thermo_row(*sim, schedule.initial_energy);
   result["energies"] = {{"kinetic_translational", last.kinetic_translational},
                         {"kinetic_rotational", last.kinetic_rotational},
                         {"contact", last.contact_energy},
