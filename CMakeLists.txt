@@ -16,6 +16,20 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# The CPU to compile for. `native` (the default) uses every vector instruction of
+# the build machine (AVX-512 where there is one: the contact kernel runs 8 pairs
+# per instruction); set it empty for the compiler's portable default, or name a
+# level (x86-64-v3) for binaries that must run on other machines.
+set(DUSTSIM_ARCH "native" CACHE STRING "Target CPU for -march= (empty: the compiler's default)")
+if(DUSTSIM_ARCH)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=${DUSTSIM_ARCH} DUSTSIM_HAS_MARCH)
+  if(NOT DUSTSIM_HAS_MARCH)
+    message(FATAL_ERROR "DUSTSIM_ARCH=${DUSTSIM_ARCH}: the compiler does not accept -march=${DUSTSIM_ARCH}")
+  endif()
+  add_compile_options(-march=${DUSTSIM_ARCH})
+endif()
+
 if(DUSTSIM_SANITIZE)
   add_compile_options(-fsanitize=${DUSTSIM_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${DUSTSIM_SANITIZE})

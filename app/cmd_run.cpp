@@ -51,6 +51,7 @@ void register_run(CLI::App& app) {
                               {"contacts_before", contacts_before},
                               {"contacts_after", sim.contact_count()},
                               {"neighbor_builds", sim.neighbors().builds()},
+                              {"listed_pairs", sim.neighbors().pair_count()},
                               {"code", version_json()}};
     if (opts->common.json) {
       print_json(j);

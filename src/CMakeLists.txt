@@ -5,6 +5,8 @@ add_library(dustsim_core STATIC
   contact/contact_model.cpp
   engine/particles.cpp
   engine/simulation.cpp
+  engine/contact_kernel.cpp
+  engine/force_schedule.cpp
   engine/guards.cpp
   neighbor/cell_table.cpp
   neighbor/verlet_list.cpp
@@ -31,6 +33,7 @@ add_library(dustsim_core STATIC
   render/sphere_renderer.cpp
 )
 target_include_directories(dustsim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+target_compile_options(dustsim_core PRIVATE -fno-math-errno -fno-trapping-math)
 target_link_libraries(dustsim_core
   PUBLIC fmt::fmt PNG::PNG nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX Threads::Threads
   PRIVATE dustsim_warnings)

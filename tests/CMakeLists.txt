@@ -5,6 +5,7 @@ add_executable(dustsim_tests
   unit/test_material.cpp
   unit/test_contact_terms.cpp
   unit/test_contact_model.cpp
+  unit/test_contact_kernel.cpp
   unit/test_neighbor.cpp
   unit/test_config.cpp
   unit/test_render.cpp

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <exception>
 #include <stdexcept>
 
 namespace dustsim {
@@ -17,7 +18,8 @@ PairInertia pair_inertia(const Particles& p, std::size_t i, std::size_t j) {
 }  // namespace
 
 Simulation::Simulation(Particles particles, Box box, ContactModel model, SimulationSettings settings)
-    : particles_(std::move(particles)), box_(box), model_(model), settings_(settings), neighbors_(settings.skin) {
+    : particles_(std::move(particles)), box_(box), model_(model), settings_(settings), neighbors_(settings.skin),
+      constants_(KernelConstants::of(model_)) {
   if (settings_.threads <= 0) settings_.threads = omp_get_max_threads();
   refresh();
 }
@@ -25,102 +27,191 @@ Simulation::Simulation(Particles particles, Box box, ContactModel model, Simulat
 Simulation::Simulation(Particles particles, Box box, ContactModel model, SimulationSettings settings,
                        const Restart& restart)
     : particles_(std::move(particles)), box_(box), model_(model), settings_(settings), neighbors_(settings.skin),
-      steps_(restart.steps) {
+      steps_(restart.steps), constants_(KernelConstants::of(model_)) {
   if (settings_.threads <= 0) settings_.threads = omp_get_max_threads();
   if (restart.reference_positions.size() != particles_.size())
     throw std::invalid_argument("restart: reference positions do not match the grains");
   neighbors_.build(restart.reference_positions, particles_.radius, box_);
+  reschedule();
 }
 
 void Simulation::refresh() {
+  rebuild();
+  compute_forces();
+}
+
+void Simulation::rebuild() {
   neighbors_.build(particles_, box_);
-  compute_forces();
+  reschedule();
 }
 
-void Simulation::run(std::uint64_t steps) {
-  for (std::uint64_t s = 0; s < steps; ++s) step();
-}
-
-void Simulation::half_kick() {
-  const double half_dt = 0.5 * settings_.time_step;
-  Particles& p = particles_;
-  for_each_grain([&](std::size_t i) {
-    p.velocity[i] += (half_dt * p.inv_mass[i]) * p.force[i];
-    p.spin[i] += (half_dt * p.inv_inertia[i]) * p.torque[i];
-  });
-}
-
-void Simulation::step() {
-  half_kick();
-  const double dt = settings_.time_step;
-  Particles& p = particles_;
-  for_each_grain([&](std::size_t i) { p.position[i] += dt * p.velocity[i]; });
-  if (neighbors_.needs_rebuild(p)) neighbors_.build(p, box_);
-  compute_forces();
-  half_kick();
-  ++steps_;
-}
-
-std::size_t Simulation::accumulate_forces(std::size_t first, std::size_t last, Vec3* force, Vec3* torque) const {
-  const Particles& p = particles_;
-  std::size_t contacts = 0;
-  for (std::size_t i = first; i < last; ++i) {
-    const Vec3 xi = p.position[i];
-    const double ri = p.radius[i];
-    for (const std::uint32_t j : neighbors_.neighbors_of(i)) {
-      const Vec3 d = box_.minimum_image(xi - p.position[j]);
-      const double reach = ri + p.radius[j];
-      const double d2 = norm2(d);
-      if (d2 >= reach * reach) continue;
-      ++contacts;
-      const ContactGeometry g = make_contact_geometry(d, std::sqrt(d2), ri, p.radius[j], p.velocity[i],
-                                                      p.velocity[j], p.spin[i], p.spin[j]);
-      const ContactForces f = model_.evaluate(g, pair_inertia(p, i, j));
-      force[i] += f.force_i;
-      force[j] -= f.force_i;
-      torque[i] += f.torque_i;
-      torque[j] += f.torque_j;
-    }
-  }
-  return contacts;
+void Simulation::reschedule() {
+  schedule_.build(neighbors_, neighbors_.reference_positions(), box_, settings_.threads);
+  uniform_ = UniformPair::detect(particles_);
 }
 
 void Simulation::compute_forces() {
-  Particles& p = particles_;
-  const std::size_t n = p.size();
-  const int threads = settings_.threads;
-  if (threads <= 1) {
-    std::fill(p.force.begin(), p.force.end(), Vec3{});
-    std::fill(p.torque.begin(), p.torque.end(), Vec3{});
-    contacts_ = accumulate_forces(0, n, p.force.data(), p.torque.data());
+  std::size_t contacts = 0;
+  for (int t = 0; t < schedule_.parts(); ++t) contacts += part_forces(t);
+  contacts_ = contacts;
+}
+
+void Simulation::step() { run(1); }
+
+// Within a run the second half kick of one step and the first of the next use
+// the same forces, so they share one pass over the grains (the same additions
+// in the same order as two passes: the same bits); the full-step velocities
+// exist only between runs, where nothing else needs them.
+void Simulation::run(std::uint64_t steps) {
+  if (steps == 0) return;
+  if (schedule_.parts() > 1) {
+    run_threaded(steps);
     return;
   }
-  thread_force_.resize(threads);
-  thread_torque_.resize(threads);
-  std::size_t contacts = 0;
-#pragma omp parallel num_threads(threads) reduction(+ : contacts)
+  for (std::uint64_t s = 0; s < steps; ++s) {
+    const bool moved = s == 0 ? kick_and_drift<false>(0) : kick_and_drift<true>(0);
+    if (moved) rebuild();
+    contacts_ = part_forces(0);
+  }
+  kick(0);
+  steps_ += steps;
+}
+
+void Simulation::run_threaded(std::uint64_t steps) {
+  const int parts = schedule_.parts();
+  std::vector<unsigned char> moved(parts, 0);
+  std::vector<std::size_t> contacts(parts, 0);
+  std::exception_ptr error;
+#pragma omp parallel num_threads(parts)
   {
-    const int t = omp_get_thread_num();
-    std::vector<Vec3>& f = thread_force_[t];
-    std::vector<Vec3>& tq = thread_torque_[t];
-    f.assign(n, Vec3{});
-    tq.assign(n, Vec3{});
-    // Rows split so each thread gets about the same number of listed pairs.
-    const std::size_t first = neighbors_.row_split(t, threads), last = neighbors_.row_split(t + 1, threads);
-    contacts += accumulate_forces(first, last, f.data(), tq.data());
+    // Normally one part per thread; should OpenMP grant fewer threads, each takes several.
+    const int first = omp_get_thread_num(), stride = omp_get_num_threads();
+    for (std::uint64_t s = 0; s < steps; ++s) {
+      for (int t = first; t < parts; t += stride) moved[t] = s == 0 ? kick_and_drift<false>(t) : kick_and_drift<true>(t);
 #pragma omp barrier
-#pragma omp for schedule(static)
-    for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
-      Vec3 fi, ti;
-      for (int k = 0; k < threads; ++k) {
-        fi += thread_force_[k][i];
-        ti += thread_torque_[k][i];
+      bool any_moved = false;
+      for (int t = 0; t < parts; ++t) any_moved = any_moved || moved[t];
+      if (any_moved) {
+#pragma omp single
+        {
+          try {
+            rebuild();
+          } catch (...) {
+            error = std::current_exception();
+          }
+        }  // implicit barrier: every thread sees the new schedule and `error`
       }
-      p.force[i] = fi;
-      p.torque[i] = ti;
+      if (error) break;
+      for (int t = first; t < parts; t += stride) contacts[t] = part_forces(t);
+      // Other parts read this part's grains until they are done with their forces.
+#pragma omp barrier
+    }
+    if (!error)
+      for (int t = first; t < parts; t += stride) kick(t);
+  }
+  if (error) std::rethrow_exception(error);
+  steps_ += steps;
+  std::size_t total = 0;
+  for (const std::size_t c : contacts) total += c;
+  contacts_ = total;
+}
+
+template <bool FinishPrevious>
+bool Simulation::kick_and_drift(int t) {
+  const ForcePart& part = schedule_.part(t);
+  Particles& p = particles_;
+  const double dt = settings_.time_step, half_dt = 0.5 * dt;
+  const std::vector<Vec3>& reference = neighbors_.reference_positions();
+  // A grain that has moved skin/2 since the build may have come within reach of
+  // another that moved skin/2 towards it: rebuild.
+  const double limit2 = 0.25 * neighbors_.skin() * neighbors_.skin();
+  bool moved = false;
+  for (std::size_t i = part.first_grain; i < part.last_grain; ++i) {
+    const double kick_v = half_dt * p.inv_mass[i], kick_w = half_dt * p.inv_inertia[i];
+    const Vec3 f = p.force[i], tau = p.torque[i];
+    Vec3 v = p.velocity[i], w = p.spin[i];
+    if constexpr (FinishPrevious) {
+      v += kick_v * f;
+      w += kick_w * tau;
+    }
+    v += kick_v * f;
+    w += kick_w * tau;
+    p.velocity[i] = v;
+    p.spin[i] = w;
+    p.position[i] += dt * v;
+    moved |= norm2(p.position[i] - reference[i]) > limit2;
+  }
+  return moved;
+}
+
+void Simulation::kick(int t) {
+  const ForcePart& part = schedule_.part(t);
+  Particles& p = particles_;
+  const double half_dt = 0.5 * settings_.time_step;
+  for (std::size_t i = part.first_grain; i < part.last_grain; ++i) {
+    p.velocity[i] += (half_dt * p.inv_mass[i]) * p.force[i];
+    p.spin[i] += (half_dt * p.inv_inertia[i]) * p.torque[i];
+  }
+}
+
+std::size_t Simulation::part_forces(int t) {
+  const ForcePart& part = schedule_.part(t);
+  Particles& p = particles_;
+  std::fill(p.force.begin() + part.first_grain, p.force.begin() + part.last_grain, Vec3{});
+  std::fill(p.torque.begin() + part.first_grain, p.torque.begin() + part.last_grain, Vec3{});
+  Vec3* force = p.force.data();
+  Vec3* torque = p.torque.data();
+  const GrainArrays grains = GrainArrays::of(p);
+  const UniformPair* uniform = uniform_ ? &*uniform_ : nullptr;
+  BlockForces b;
+  std::size_t contacts = 0;
+
+  // Evaluates a list block by block and hands each real lane to `write`.
+  const auto each_pair = [&](const PairList& list, bool count_contacts, auto&& write) {
+    for (std::size_t block = 0; block < list.blocks(); ++block) {
+      const std::size_t base = block * kPairBlock;
+      const int lanes = list.lanes(block);
+      evaluate_pair_block(grains, constants_, uniform, list.i.data() + base, list.j.data() + base, lanes, b);
+      if (count_contacts) contacts += static_cast<std::size_t>(b.contacts);
+      for (int k = 0; k < lanes; ++k) write(list.i[base + k], list.j[base + k], k);
+    }
+  };
+  each_pair(part.both, true, [&](std::uint32_t i, std::uint32_t j, int k) {
+    const Vec3 f{b.fx[k], b.fy[k], b.fz[k]};
+    force[i] += f;
+    force[j] -= f;
+    torque[i] += Vec3{b.tix[k], b.tiy[k], b.tiz[k]};
+    torque[j] += Vec3{b.tjx[k], b.tjy[k], b.tjz[k]};
+  });
+  each_pair(part.own_i, true, [&](std::uint32_t i, std::uint32_t, int k) {
+    force[i] += Vec3{b.fx[k], b.fy[k], b.fz[k]};
+    torque[i] += Vec3{b.tix[k], b.tiy[k], b.tiz[k]};
+  });
+  each_pair(part.own_j, false, [&](std::uint32_t, std::uint32_t j, int k) {
+    force[j] -= Vec3{b.fx[k], b.fy[k], b.fz[k]};
+    torque[j] += Vec3{b.tjx[k], b.tjy[k], b.tjz[k]};
+  });
+
+  // Pairs across the periodic boundary: the one-contact reference law.
+  for (const PeriodicPair& q : part.periodic) {
+    const Vec3 d = p.position[q.i] - p.position[q.j] - q.shift;
+    const double reach = p.radius[q.i] + p.radius[q.j];
+    const double d2 = norm2(d);
+    if (d2 >= reach * reach) continue;
+    if (q.write_i) ++contacts;
+    const ContactGeometry g = make_contact_geometry(d, std::sqrt(d2), p.radius[q.i], p.radius[q.j], p.velocity[q.i],
+                                                    p.velocity[q.j], p.spin[q.i], p.spin[q.j]);
+    const ContactForces f = model_.evaluate(g, pair_inertia(p, q.i, q.j));
+    if (q.write_i) {
+      force[q.i] += f.force_i;
+      torque[q.i] += f.torque_i;
+    }
+    if (q.write_j) {
+      force[q.j] -= f.force_i;
+      torque[q.j] += f.torque_j;
     }
   }
-  contacts_ = contacts;
+  return contacts;
 }
 
 std::vector<std::pair<std::uint32_t, std::uint32_t>> Simulation::contact_pairs() const {

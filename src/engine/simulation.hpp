@@ -7,11 +7,14 @@
 //   v += dt/2 F/m,  w += dt/2 tau/I                  (second half kick)
 // Spheres need no orientation for the physics, so none is integrated.
 #include <cstdint>
+#include <optional>
 #include <utility>
 #include <vector>
 
 #include "contact/contact_model.hpp"
 #include "engine/box.hpp"
+#include "engine/contact_kernel.hpp"
+#include "engine/force_schedule.hpp"
 #include "engine/particles.hpp"
 #include "neighbor/verlet_list.hpp"
 
@@ -69,22 +72,26 @@ class Simulation {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> contact_pairs() const;
 
  private:
+  // Rebuilds the neighbour list from the current positions, and the schedule.
+  void rebuild();
+  // The schedule and pair constants for the current neighbour list.
+  void reschedule();
+  // Forces and torques of every grain, part by part (set-up and refresh).
   void compute_forces();
-  // Forces of rows [first, last) of the neighbour list into force/torque buffers.
-  std::size_t accumulate_forces(std::size_t first, std::size_t last, Vec3* force, Vec3* torque) const;
-  void half_kick();
-  // Calls fn(i) for every grain; in parallel only when there is enough work to
-  // pay for starting the threads (an OpenMP region costs about a microsecond).
-  template <class Fn>
-  void for_each_grain(Fn&& fn) {
-    const auto n = static_cast<std::ptrdiff_t>(particles_.size());
-    if (settings_.threads <= 1 || n < 1024) {
-      for (std::ptrdiff_t i = 0; i < n; ++i) fn(static_cast<std::size_t>(i));
-      return;
-    }
-#pragma omp parallel for schedule(static) num_threads(settings_.threads)
-    for (std::ptrdiff_t i = 0; i < n; ++i) fn(static_cast<std::size_t>(i));
-  }
+  // The phases of a step for the grains of one part of the schedule:
+  //   kick_and_drift: v += dt/2 F/m, w += dt/2 tau/I, x += dt v; true if a grain
+  //                   has moved more than skin/2 since the last build; with
+  //                   FinishPrevious, first the previous step's second half kick;
+  //   part_forces:    zeroes the part's forces and torques and sums its pairs'
+  //                   contributions; returns the contacts it counts;
+  //   kick:           v += dt/2 F/m, w += dt/2 tau/I.
+  template <bool FinishPrevious>
+  bool kick_and_drift(int part);
+  std::size_t part_forces(int part);
+  void kick(int part);
+  // Steps with one thread per part; the threads meet twice per step (after the
+  // drift: forces need every position; after the forces: before positions change).
+  void run_threaded(std::uint64_t steps);
 
   Particles particles_;
   Box box_;
@@ -93,10 +100,10 @@ class Simulation {
   VerletList neighbors_;
   std::uint64_t steps_ = 0;
   std::size_t contacts_ = 0;
-  // Per-thread force and torque buffers (threads > 1): each thread sums its rows'
-  // pair forces into its own buffer, then the buffers are added in thread order,
-  // so results are bit-identical for a given thread count, without atomics.
-  std::vector<std::vector<Vec3>> thread_force_, thread_torque_;
+  // Which thread evaluates which pair (see force_schedule.hpp): one part per thread.
+  ForceSchedule schedule_;
+  KernelConstants constants_;
+  std::optional<UniformPair> uniform_;  // set when all grains are alike
 };
 
 }  // namespace dustsim

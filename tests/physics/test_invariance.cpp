@@ -69,6 +69,24 @@ TEST(Invariance, RigidRotationOfTheSystem) {
             10 * kTolerance);
 }
 
+// The same clump straddling a corner of the periodic box (every pair there goes
+// through the minimum image, on the schedule's periodic path) moves as it does
+// in the middle of the box.
+TEST(Invariance, TranslationAcrossThePeriodicBoundary) {
+  const Particles base = clump();
+  Particles wrapped = base;
+  const Box box{kBox};
+  for (Vec3& x : wrapped.position) {
+    const Vec3 moved = x - kCentre;  // the clump's centre onto the box corner
+    x = Vec3{box.fold(moved.x), box.fold(moved.y), box.fold(moved.z)};
+  }
+  const Simulation a = simulate(base), b = simulate(wrapped);
+  EXPECT_EQ(a.contact_count(), b.contact_count());
+  // Positions compared through the minimum image of their offset from the centre.
+  EXPECT_LT(max_mismatch(a.particles(), b.particles(), [&](const Vec3& x) { return kCentre + box.minimum_image(x); }),
+            10 * kTolerance);
+}
+
 TEST(Invariance, VerletSkinChangesOnlyRebuildTiming) {
   const Simulation a = simulate(clump(), 0.05e-6), b = simulate(clump(), 0.4e-6);
   EXPECT_NE(a.neighbors().builds(), b.neighbors().builds());
@@ -80,13 +98,16 @@ TEST(Invariance, ThreadCount) {
   const Simulation one = simulate(clump(), 0.1e-6, 1);
   const Simulation two = simulate(clump(), 0.1e-6, 2);
   const Simulation two_again = simulate(clump(), 0.1e-6, 2);
+  const Simulation three = simulate(clump(), 0.1e-6, 3);
   const auto same = [](const Vec3& x) { return x; };
-  // A fixed split of rows and a fixed order of adding the thread buffers: the
-  // same thread count reproduces bit for bit.
+  // A fixed split of the grains into parts and a fixed order of summing each
+  // grain's pair forces: the same thread count reproduces bit for bit.
   EXPECT_EQ(max_mismatch(two.particles(), two_again.particles(), same), 0.0);
   // Another thread count sums each grain's forces in another order: round-off only.
   EXPECT_LT(max_mismatch(one.particles(), two.particles(), same), kTolerance);
+  EXPECT_LT(max_mismatch(one.particles(), three.particles(), same), kTolerance);
   EXPECT_EQ(one.contact_count(), two.contact_count());
+  EXPECT_EQ(one.contact_count(), three.contact_count());
 }
 
 }  // namespace

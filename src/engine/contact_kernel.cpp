@@ -1,0 +1,197 @@
+#include "engine/contact_kernel.hpp"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace dustsim {
+
+GrainArrays GrainArrays::of(const Particles& p) {
+  static_assert(sizeof(Vec3) == 3 * sizeof(double), "the kernel reads Vec3 arrays as packed doubles");
+  return {&p.position.data()->x, &p.velocity.data()->x, &p.spin.data()->x,
+          p.radius.data(),       p.inv_mass.data(),       p.inv_inertia.data()};
+}
+
+KernelConstants KernelConstants::of(const ContactModel& model) {
+  const auto& normal = model.normal_params();
+  const double pi = std::numbers::pi;
+  return {4.0 / 3.0 * normal.reduced_modulus,
+          normal.damping_time,
+          normal.clip_at_zero ? 0.0 : -std::numeric_limits<double>::infinity(),
+          4.0 * pi * model.adhesion_params().surface_energy,
+          model.adhesion_on() ? 1.0 : 0.0,
+          model.friction_on() ? 1.0 : 0.0,
+          0.5 * model.sliding_params().shear_modulus * pi,
+          model.sliding_params().regularization_rate,
+          2.0 * model.rolling_params().yield_distance,
+          model.rolling_params().regularization_rate,
+          model.twisting_params().shear_modulus / (3.0 * pi),
+          model.twisting_params().regularization_rate};
+}
+
+std::optional<UniformPair> UniformPair::detect(const Particles& p) {
+  if (p.size() == 0) return std::nullopt;
+  const double r = p.radius[0], im = p.inv_mass[0], ii = p.inv_inertia[0];
+  for (std::size_t k = 1; k < p.size(); ++k)
+    if (p.radius[k] != r || p.inv_mass[k] != im || p.inv_inertia[k] != ii) return std::nullopt;
+  // The same expressions as for unlike grains, so both paths give the same bits.
+  return UniformPair{r, r + r, r * r / (r + r), 2.0 / (im + im), 2.0 / (ii + ii)};
+}
+
+namespace {
+
+// -min(eta, cap/|u|): the factor that turns a rate u into the capped linear
+// resistance -min(eta |u|, cap) u/|u| (SPEC 2.3-2.5). |u| is floored at the
+// smallest normal double, so u = 0 gives a finite factor and a zero result.
+inline double resistance_factor(double eta, double cap, double speed) {
+  return -std::min(eta, cap / std::max(speed, DBL_MIN));
+}
+
+// One block's inputs, gathered into contiguous arrays (structure of arrays) by a
+// scalar loop, so the arithmetic loop reads only unit-stride data and vectorizes
+// without gather instructions (which g++ 12 does not emit for this loop).
+struct BlockInputs {
+  alignas(64) double dx[kPairBlock], dy[kPairBlock], dz[kPairBlock];     // x_i - x_j
+  alignas(64) double dvx[kPairBlock], dvy[kPairBlock], dvz[kPairBlock];  // v_i - v_j
+  alignas(64) double wix[kPairBlock], wiy[kPairBlock], wiz[kPairBlock];  // w_i
+  alignas(64) double wjx[kPairBlock], wjy[kPairBlock], wjz[kPairBlock];  // w_j
+  // Unlike grains only: radii and the pair's inertial constants.
+  alignas(64) double ri[kPairBlock], rj[kPairBlock], mass[kPairBlock], inertia[kPairBlock];
+};
+
+template <bool Uniform>
+void gather_block(const GrainArrays& g, const std::uint32_t* __restrict pair_i, const std::uint32_t* __restrict pair_j,
+                  BlockInputs& __restrict in) {
+  const double* __restrict x = g.position;
+  const double* __restrict v = g.velocity;
+  const double* __restrict w = g.spin;
+  for (int k = 0; k < kPairBlock; ++k) {
+    const std::size_t i = 3 * std::size_t{pair_i[k]}, j = 3 * std::size_t{pair_j[k]};
+    in.dx[k] = x[i] - x[j];
+    in.dy[k] = x[i + 1] - x[j + 1];
+    in.dz[k] = x[i + 2] - x[j + 2];
+    in.dvx[k] = v[i] - v[j];
+    in.dvy[k] = v[i + 1] - v[j + 1];
+    in.dvz[k] = v[i + 2] - v[j + 2];
+    in.wix[k] = w[i];
+    in.wiy[k] = w[i + 1];
+    in.wiz[k] = w[i + 2];
+    in.wjx[k] = w[j];
+    in.wjy[k] = w[j + 1];
+    in.wjz[k] = w[j + 2];
+    if constexpr (!Uniform) {
+      const std::uint32_t a = pair_i[k], b = pair_j[k];
+      in.ri[k] = g.radius[a];
+      in.rj[k] = g.radius[b];
+      // 2 m_i m_j / (m_i + m_j) = 2 / (1/m_i + 1/m_j); the same for the moments of inertia.
+      in.mass[k] = 2.0 / (g.inv_mass[a] + g.inv_mass[b]);
+      in.inertia[k] = 2.0 / (g.inv_inertia[a] + g.inv_inertia[b]);
+    }
+  }
+}
+
+template <bool Uniform>
+void evaluate_block(const GrainArrays& g, const KernelConstants& constants, const UniformPair& uniform,
+                    const std::uint32_t* pair_i, const std::uint32_t* pair_j, int lanes, BlockForces& __restrict out) {
+  BlockInputs in;
+  gather_block<Uniform>(g, pair_i, pair_j, in);
+  // The constants in locals: the compiler then knows the stores to `out` cannot
+  // change them, and vectorizes.
+  const KernelConstants c = constants;
+  const UniformPair u = uniform;
+  int contacts = 0;
+#pragma omp simd reduction(+ : contacts)
+  for (int k = 0; k < kPairBlock; ++k) {
+    double ri, rj, reach, reduced_radius, pair_mass, pair_inertia;
+    if constexpr (Uniform) {
+      ri = rj = u.radius;
+      reach = u.reach;
+      reduced_radius = u.reduced_radius;
+      pair_mass = u.mass;
+      pair_inertia = u.inertia;
+    } else {
+      ri = in.ri[k];
+      rj = in.rj[k];
+      reach = ri + rj;
+      reduced_radius = ri * rj / reach;
+      pair_mass = in.mass[k];
+      pair_inertia = in.inertia[k];
+    }
+    // Geometry: d = x_i - x_j, n = d/|d|, overlap delta = R_i + R_j - |d|.
+    const double dx = in.dx[k], dy = in.dy[k], dz = in.dz[k];
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    const bool touch = d2 < reach * reach;
+    const double dist = std::sqrt(d2);
+    const double inv_dist = 1.0 / dist;
+    const double nx = dx * inv_dist, ny = dy * inv_dist, nz = dz * inv_dist;
+    const double overlap = touch ? reach - dist : 0.0;
+    const double a = std::sqrt(overlap * reduced_radius);  // contact radius [m]
+
+    // Normal force: Hertz + damping, f = 4/3 M sqrt(R_red delta) (delta + A d(delta)/dt),
+    // d(delta)/dt = -(v_i - v_j) . n; minus the adhesion f_adh = 4 pi gamma R_red.
+    const double dvx = in.dvx[k], dvy = in.dvy[k], dvz = in.dvz[k];
+    const double vn = dvx * nx + dvy * ny + dvz * nz;
+    double f_rep = c.hertz * a * (overlap - c.damping_time * vn);
+    f_rep = std::max(f_rep, c.repulsion_floor);
+    const double f_adh = c.adhesion_per_radius * reduced_radius;
+    const double fn = f_rep - c.adhesion_on * f_adh;
+    double fx = fn * nx, fy = fn * ny, fz = fn * nz;
+
+    // Contact point at lever R - delta/2 from each centre; its velocity (i relative to j)
+    // v_c = dv - (l_i w_i + l_j w_j) x n, tangential part v_t = v_c - (v_c . n) n.
+    const double li = ri - 0.5 * overlap, lj = rj - 0.5 * overlap;
+    const double wix = in.wix[k], wiy = in.wiy[k], wiz = in.wiz[k];
+    const double wjx = in.wjx[k], wjy = in.wjy[k], wjz = in.wjz[k];
+    const double sx = li * wix + lj * wjx, sy = li * wiy + lj * wjy, sz = li * wiz + lj * wjz;
+    const double vcx = dvx - (sy * nz - sz * ny), vcy = dvy - (sz * nx - sx * nz), vcz = dvz - (sx * ny - sy * nx);
+    const double vcn = vcx * nx + vcy * ny + vcz * nz;
+    const double vtx = vcx - vcn * nx, vty = vcy - vcn * ny, vtz = vcz - vcn * nz;
+
+    // Sliding: f_t = -min(eta_t |v_t|, 1/2 G pi a^2) v_t/|v_t|, eta_t = c m_pair / dt.
+    const double slide = c.friction_on * resistance_factor(c.sliding_rate * pair_mass, c.sliding_cap_per_area * a * a,
+                                                           std::sqrt(vtx * vtx + vty * vty + vtz * vtz));
+    const double ftx = slide * vtx, fty = slide * vty, ftz = slide * vtz;
+    fx += ftx;
+    fy += fty;
+    fz += ftz;
+    // Its torques about the centres: -l_i n x f_t on i, -l_j n x f_t on j.
+    const double cx = ny * ftz - nz * fty, cy = nz * ftx - nx * ftz, cz = nx * fty - ny * ftx;
+
+    // Rolling: w_r = dw - (dw . n) n, torque -min(eta_r |w_r|, 2 f_adh xi) w_r/|w_r|.
+    // Twisting: w_tw = (dw . n) n, torque -min(eta_tw |w_tw|, G a^3 / (3 pi)) w_tw/|w_tw|.
+    const double dwx = wix - wjx, dwy = wiy - wjy, dwz = wiz - wjz;
+    const double dwn = dwx * nx + dwy * ny + dwz * nz;
+    const double wrx = dwx - dwn * nx, wry = dwy - dwn * ny, wrz = dwz - dwn * nz;
+    const double roll =
+        c.friction_on * resistance_factor(c.rolling_rate * pair_inertia, c.rolling_cap_per_adhesion * f_adh,
+                                          std::sqrt(wrx * wrx + wry * wry + wrz * wrz));
+    const double twist = c.friction_on * resistance_factor(c.twisting_rate * pair_inertia,
+                                                           c.twisting_cap_per_volume * a * a * a, std::fabs(dwn)) *
+                         dwn;
+    const double kx = roll * wrx + twist * nx, ky = roll * wry + twist * ny, kz = roll * wrz + twist * nz;
+
+    out.fx[k] = touch ? fx : 0.0;
+    out.fy[k] = touch ? fy : 0.0;
+    out.fz[k] = touch ? fz : 0.0;
+    out.tix[k] = touch ? kx - li * cx : 0.0;
+    out.tiy[k] = touch ? ky - li * cy : 0.0;
+    out.tiz[k] = touch ? kz - li * cz : 0.0;
+    out.tjx[k] = touch ? -kx - lj * cx : 0.0;
+    out.tjy[k] = touch ? -ky - lj * cy : 0.0;
+    out.tjz[k] = touch ? -kz - lj * cz : 0.0;
+    contacts += (touch & (k < lanes)) ? 1 : 0;
+  }
+  out.contacts = contacts;
+}
+
+}  // namespace
+
+void evaluate_pair_block(const GrainArrays& grains, const KernelConstants& constants, const UniformPair* uniform,
+                         const std::uint32_t* pair_i, const std::uint32_t* pair_j, int lanes, BlockForces& out) {
+  if (uniform) evaluate_block<true>(grains, constants, *uniform, pair_i, pair_j, lanes, out);
+  else evaluate_block<false>(grains, constants, UniformPair{}, pair_i, pair_j, lanes, out);
+}
+
+}  // namespace dustsim

@@ -1,0 +1,223 @@
+// The vectorized block kernel against the one-contact reference law
+// (ContactModel::evaluate), pair by pair, for like and unlike grains, both
+// friction regimes, and every model switch; and the force schedule's bookkeeping.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+
+#include "engine/contact_kernel.hpp"
+#include "engine/force_schedule.hpp"
+#include "support/grain_systems.hpp"
+
+namespace dustsim {
+namespace {
+
+// Pairs of grains at random separations around contact (60 % overlapping,
+// overlaps up to 20 x delta_equ), random velocities up to 2 m/s and spins up to
+// 3e6 rad/s: across the pairs both the linear and the capped friction regimes occur.
+struct RandomPairs {
+  Particles grains;
+  std::vector<std::uint32_t> i, j;
+};
+
+RandomPairs random_pairs(int count, bool unlike, std::uint64_t seed) {
+  const Material m = silica();
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), unit(0.0, 1.0);
+  RandomPairs out;
+  const Vec3 centre{2.5e-4, 2.5e-4, 2.5e-4};
+  for (int k = 0; k < count; ++k) {
+    const double ri = m.grain_radius * (unlike ? 0.5 + unit(rng) : 1.0);
+    const double rj = m.grain_radius * (unlike ? 0.5 + unit(rng) : 1.0);
+    Vec3 dir{u(rng), u(rng), u(rng)};
+    dir = dir / norm(dir);
+    const double overlap = unit(rng) < 0.6 ? 20 * 4.8e-10 * unit(rng) : -1e-7 * unit(rng);
+    const Vec3 xi = centre + Vec3{1e-5 * k, 0, 0};
+    const Vec3 xj = xi - (ri + rj - overlap) * dir;
+    const double spin = unit(rng) < 0.2 ? 0.0 : 3e6;  // some pairs with no spin at all
+    out.grains.add(xi, 2.0 * Vec3{u(rng), u(rng), u(rng)}, ri, m.density, 0, spin * Vec3{u(rng), u(rng), u(rng)});
+    out.grains.add(xj, 2.0 * Vec3{u(rng), u(rng), u(rng)}, rj, m.density, 0, spin * Vec3{u(rng), u(rng), u(rng)});
+    out.i.push_back(static_cast<std::uint32_t>(2 * k));
+    out.j.push_back(static_cast<std::uint32_t>(2 * k + 1));
+  }
+  return out;
+}
+
+// |a - b| <= tol * scale, componentwise.
+void expect_close(const Vec3& a, const Vec3& b, double scale, double tol, const char* what, int k) {
+  EXPECT_NEAR(a.x, b.x, tol * scale) << what << " pair " << k;
+  EXPECT_NEAR(a.y, b.y, tol * scale) << what << " pair " << k;
+  EXPECT_NEAR(a.z, b.z, tol * scale) << what << " pair " << k;
+}
+
+// Runs the kernel over the pairs and compares every lane with the reference law.
+// Tolerance: the two differ only in rounding (1/d multiplications instead of
+// divisions, min(eta, cap/|u|) u instead of min(eta |u|, cap) u/|u|), a few ulp
+// of each term; 1e-12 of the pair's largest force or torque component is a
+// thousand times that and a millionth of any physical effect.
+void check_against_reference(const ModelSettings& settings, bool unlike, std::uint64_t seed) {
+  const ContactModel model(silica(), settings);
+  const RandomPairs pairs = random_pairs(3 * kPairBlock, unlike, seed);
+  const Particles& p = pairs.grains;
+  const auto uniform = UniformPair::detect(p);
+  ASSERT_EQ(uniform.has_value(), !unlike);
+  const GrainArrays grains = GrainArrays::of(p);
+  const KernelConstants constants = KernelConstants::of(model);
+  int touching = 0, counted = 0;
+  for (int block = 0; block < 3; ++block) {
+    BlockForces out;
+    const std::size_t base = static_cast<std::size_t>(block) * kPairBlock;
+    evaluate_pair_block(grains, constants, uniform ? &*uniform : nullptr, pairs.i.data() + base,
+                        pairs.j.data() + base, kPairBlock, out);
+    counted += out.contacts;
+    for (int k = 0; k < kPairBlock; ++k) {
+      const std::uint32_t i = pairs.i[base + k], j = pairs.j[base + k];
+      const Vec3 d = p.position[i] - p.position[j];
+      const double reach = p.radius[i] + p.radius[j];
+      const Vec3 f{out.fx[k], out.fy[k], out.fz[k]}, ti{out.tix[k], out.tiy[k], out.tiz[k]},
+          tj{out.tjx[k], out.tjy[k], out.tjz[k]};
+      if (norm(d) >= reach) {
+        // Apart: exactly nothing.
+        EXPECT_EQ(f, Vec3{});
+        EXPECT_EQ(ti, Vec3{});
+        EXPECT_EQ(tj, Vec3{});
+        continue;
+      }
+      ++touching;
+      const ContactGeometry g = make_contact_geometry(d, norm(d), p.radius[i], p.radius[j], p.velocity[i],
+                                                      p.velocity[j], p.spin[i], p.spin[j]);
+      const PairInertia inertia{2.0 / (p.inv_mass[i] + p.inv_mass[j]), 2.0 / (p.inv_inertia[i] + p.inv_inertia[j])};
+      const ContactForces ref = model.evaluate(g, inertia);
+      const double fscale = std::max({std::fabs(ref.force_i.x), std::fabs(ref.force_i.y), std::fabs(ref.force_i.z)});
+      const double tscale = std::max({std::fabs(ref.torque_i.x), std::fabs(ref.torque_i.y), std::fabs(ref.torque_i.z),
+                                      std::fabs(ref.torque_j.x), std::fabs(ref.torque_j.y), std::fabs(ref.torque_j.z),
+                                      1e-300});
+      expect_close(f, ref.force_i, fscale, 1e-12, "force", k);
+      expect_close(ti, ref.torque_i, tscale, 1e-12, "torque_i", k);
+      expect_close(tj, ref.torque_j, tscale, 1e-12, "torque_j", k);
+    }
+  }
+  EXPECT_EQ(counted, touching);
+  EXPECT_GT(touching, kPairBlock);  // the random set really exercises contacts
+}
+
+TEST(ContactKernel, MatchesReferenceLawForLikeGrains) { check_against_reference(ModelSettings{}, false, 1); }
+
+TEST(ContactKernel, MatchesReferenceLawForUnlikeGrains) { check_against_reference(ModelSettings{}, true, 2); }
+
+TEST(ContactKernel, MatchesReferenceLawWithEverySwitch) {
+  ModelSettings clip;
+  clip.clip_repulsion = true;
+  check_against_reference(clip, false, 3);
+  ModelSettings no_adhesion;
+  no_adhesion.adhesion = false;
+  check_against_reference(no_adhesion, true, 4);
+  ModelSettings no_friction;
+  no_friction.friction = false;
+  check_against_reference(no_friction, false, 5);
+  ModelSettings no_damping;
+  no_damping.damping = false;
+  check_against_reference(no_damping, true, 6);
+}
+
+TEST(ContactKernel, CountsContactsOnlyInRealLanes) {
+  const ContactModel model(silica(), ModelSettings{});
+  const RandomPairs pairs = random_pairs(kPairBlock, false, 7);
+  const auto uniform = UniformPair::detect(pairs.grains);
+  BlockForces all, first_ten;
+  const GrainArrays grains = GrainArrays::of(pairs.grains);
+  const KernelConstants c = KernelConstants::of(model);
+  evaluate_pair_block(grains, c, &*uniform, pairs.i.data(), pairs.j.data(), kPairBlock, all);
+  evaluate_pair_block(grains, c, &*uniform, pairs.i.data(), pairs.j.data(), 10, first_ten);
+  int expected = 0;
+  for (int k = 0; k < 10; ++k) expected += all.fx[k] != 0.0 ? 1 : 0;
+  EXPECT_EQ(first_ten.contacts, expected);
+  EXPECT_LT(first_ten.contacts, all.contacts);
+}
+
+TEST(ContactKernel, UniformPairNeedsEveryGrainAlike) {
+  Particles p = test::random_clump(silica(), 8, {1e-5, 1e-5, 1e-5}, 0.0, 0.0);
+  const auto u = UniformPair::detect(p);
+  ASSERT_TRUE(u.has_value());
+  EXPECT_EQ(u->reach, 2 * silica().grain_radius);
+  EXPECT_DOUBLE_EQ(u->reduced_radius, 0.5 * silica().grain_radius);
+  EXPECT_DOUBLE_EQ(u->mass, p.mass[0]);
+  p.inv_mass[5] *= 1.0 + 1e-15;
+  EXPECT_FALSE(UniformPair::detect(p).has_value());
+}
+
+// Every listed pair lands exactly once in `both` or in `own_i` of the part that
+// owns i, and its partner entry in `own_j` of the part owning j; parts tile the grains.
+TEST(ForceSchedule, EveryPairOnceAndGrainsTiled) {
+  const Material m = silica();
+  const Particles p = test::random_clump(m, 1000, {5e-5, 5e-5, 5e-5}, 0.0, 0.0, 3);
+  const Box box{1e-4};
+  VerletList list(0.2e-6);
+  list.build(p, box);
+  for (const int parts : {1, 2, 3, 5}) {
+    ForceSchedule s;
+    s.build(list, p.position, box, parts);
+    ASSERT_EQ(s.parts(), parts);
+    std::size_t covered = 0;
+    std::multiset<std::pair<std::uint32_t, std::uint32_t>> once, own_j;
+    for (int t = 0; t < parts; ++t) {
+      const ForcePart& part = s.part(t);
+      EXPECT_EQ(part.first_grain, covered);
+      covered = part.last_grain;
+      const auto owned = [&](std::uint32_t g) { return g >= part.first_grain && g < part.last_grain; };
+      for (std::size_t k = 0; k < part.both.count; ++k) {
+        EXPECT_TRUE(owned(part.both.i[k]) && owned(part.both.j[k]));
+        once.insert({part.both.i[k], part.both.j[k]});
+      }
+      for (std::size_t k = 0; k < part.own_i.count; ++k) {
+        EXPECT_TRUE(owned(part.own_i.i[k]) && !owned(part.own_i.j[k]));
+        once.insert({part.own_i.i[k], part.own_i.j[k]});
+      }
+      for (std::size_t k = 0; k < part.own_j.count; ++k) {
+        EXPECT_TRUE(!owned(part.own_j.i[k]) && owned(part.own_j.j[k]));
+        own_j.insert({part.own_j.i[k], part.own_j.j[k]});
+      }
+      EXPECT_TRUE(part.periodic.empty());
+      EXPECT_EQ(part.both.i.size() % kPairBlock, 0u);
+    }
+    EXPECT_EQ(covered, p.size());
+    EXPECT_EQ(once.size(), list.pair_count());
+    std::multiset<std::pair<std::uint32_t, std::uint32_t>> listed;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (const std::uint32_t j : list.neighbors_of(i)) listed.insert({static_cast<std::uint32_t>(i), j});
+    EXPECT_EQ(once, listed);
+    if (parts == 1) EXPECT_TRUE(own_j.empty());
+    else EXPECT_FALSE(own_j.empty());
+    // Each cross-part pair appears as own_i in one part and own_j in another.
+    for (const auto& q : own_j) EXPECT_EQ(once.count(q), 1u);
+  }
+}
+
+// A clump straddling a corner of the periodic box: its pairs go to the periodic
+// list with the image shift that makes them touch.
+TEST(ForceSchedule, PairsAcrossTheBoxFacesKeepTheirImageShift) {
+  const Material m = silica();
+  const double side = 1e-4;
+  Particles p = test::random_clump(m, 64, {0, 0, 0}, 0.0, 0.0, 5);
+  for (Vec3& x : p.position) x = Vec3{Box{side}.fold(x.x), Box{side}.fold(x.y), Box{side}.fold(x.z)};
+  VerletList list(0.2e-6);
+  list.build(p, Box{side});
+  ForceSchedule s;
+  s.build(list, p.position, Box{side}, 2);
+  std::size_t periodic_i = 0, periodic_j = 0;
+  for (int t = 0; t < 2; ++t)
+    for (const PeriodicPair& q : s.part(t).periodic) {
+      periodic_i += q.write_i;
+      periodic_j += q.write_j;
+      const Vec3 d = p.position[q.i] - p.position[q.j] - q.shift;
+      EXPECT_LT(norm(d), 2 * m.grain_radius + 0.2e-6);
+      EXPECT_FALSE(q.shift == Vec3{});
+    }
+  EXPECT_GT(periodic_i, 0u);
+  EXPECT_EQ(periodic_i, periodic_j);  // each periodic pair written once on each side
+}
+
+}  // namespace
+}  // namespace dustsim
