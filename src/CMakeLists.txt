@@ -7,6 +7,7 @@ add_library(dustsim_core STATIC
   engine/simulation.cpp
   engine/contact_kernel.cpp
   engine/force_schedule.cpp
+  engine/spatial_order.cpp
   engine/guards.cpp
   neighbor/cell_table.cpp
   neighbor/verlet_list.cpp

@@ -1,5 +1,7 @@
 #include "engine/simulation.hpp"
 
+#include "engine/spatial_order.hpp"
+
 #include <omp.h>
 
 #include <algorithm>
@@ -41,6 +43,15 @@ void Simulation::refresh() {
 }
 
 void Simulation::rebuild() {
+  if (settings_.sort_grains) {
+    // Cells of the neighbour cut-off: grains in one cell end up next to each other.
+    double max_radius = 0.0;
+    for (const double r : particles_.radius) max_radius = std::max(max_radius, r);
+    const std::vector<std::uint32_t> order = spatial_order(particles_.position, box_, 2.0 * max_radius + settings_.skin);
+    bool sorted = true;
+    for (std::size_t k = 0; k < order.size() && sorted; ++k) sorted = order[k] == k;
+    if (!sorted) permute(particles_, order);
+  }
   neighbors_.build(particles_, box_);
   reschedule();
 }

@@ -31,6 +31,10 @@ struct SimulationSettings {
   double time_step = 50e-12;  // dt [s]
   double skin = 0.2e-6;       // Verlet skin [m]
   int threads = 1;            // OpenMP threads for forces and integration; 0: all available cores
+  // Reorder the grains along a space-filling curve at every neighbour-list
+  // build (spatial_order.hpp): much faster for clusters stored in growth order.
+  // Grain indices then change between runs; Particles::id stays.
+  bool sort_grains = true;
 };
 
 class Simulation {

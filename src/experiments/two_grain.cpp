@@ -23,6 +23,7 @@ Simulation make_pair(const Material& mat, const ModelSettings& settings, const V
   SimulationSettings sim;
   sim.time_step = settings.time_step;
   sim.skin = 0.1 * mat.grain_radius;
+  sim.sort_grains = false;  // grain 0 stays grain 0: the analysis below reads them by index
   return Simulation(std::move(p), Box{kBoxSide}, ContactModel(mat, settings), sim);
 }
 

@@ -98,7 +98,10 @@ Vec3 relative_velocity_after(double x_centre) {
   p.add({x_centre + half, 3e-5, 3e-5}, {-0.5, 0, 0}, m.grain_radius, m.density);
   Simulation sim(std::move(p), Box{kBox}, ContactModel(m, s), {s.time_step, 0.1e-6});
   sim.run(400);
-  return sim.particles().velocity[0] - sim.particles().velocity[1];
+  // By id: the engine may have reordered the two grains.
+  const Particles& q = sim.particles();
+  const std::size_t first = q.id[0] == 0 ? 0 : 1;
+  return q.velocity[first] - q.velocity[1 - first];
 }
 
 TEST(PeriodicBoundary, ContactAcrossTheEdgeBehavesLikeInterior) {

@@ -17,9 +17,9 @@ constexpr int kSteps = 300;
 
 Particles clump() { return test::random_clump(silica(), 216, kCentre, 2.0, 1e6, 11); }
 
-Simulation simulate(Particles p, double skin = 0.1e-6, int threads = 1) {
+Simulation simulate(Particles p, double skin = 0.1e-6, int threads = 1, bool sort = true) {
   const ModelSettings s;
-  Simulation sim(std::move(p), Box{kBox}, ContactModel(silica(), s), {s.time_step, skin, threads});
+  Simulation sim(std::move(p), Box{kBox}, ContactModel(silica(), s), {s.time_step, skin, threads, sort});
   sim.run(kSteps);
   return sim;
 }
@@ -52,6 +52,18 @@ TEST(Invariance, GrainOrderDoesNotMatter) {
   }
   const Simulation a = simulate(base), b = simulate(shuffled);
   EXPECT_LT(max_mismatch(a.particles(), b.particles(), [](const Vec3& x) { return x; }), kTolerance);
+}
+
+// Spatial sorting changes where grains are stored, not how they move.
+TEST(Invariance, SortingTheGrainsChangesOnlyTheirOrder) {
+  const Simulation sorted = simulate(clump(), 0.1e-6, 1, true), unsorted = simulate(clump(), 0.1e-6, 1, false);
+  const auto same = [](const Vec3& x) { return x; };
+  bool reordered = false;
+  for (std::size_t i = 0; i < sorted.particles().size(); ++i) reordered = reordered || sorted.particles().id[i] != i;
+  EXPECT_TRUE(reordered);
+  for (std::size_t i = 0; i < unsorted.particles().size(); ++i) ASSERT_EQ(unsorted.particles().id[i], i);
+  EXPECT_LT(max_mismatch(sorted.particles(), unsorted.particles(), same), kTolerance);
+  EXPECT_EQ(sorted.contact_count(), unsorted.contact_count());
 }
 
 TEST(Invariance, RigidRotationOfTheSystem) {

@@ -90,11 +90,15 @@ TEST(Guards, NonFiniteValuesAreCaughtWithTheGrain) {
   Simulation sim = clump_sim();
   const Energies e = sim.energies();
   sim.particles().velocity[17].y = NAN;
+  // Grains are reported by their id (indices change when the engine sorts them).
+  const std::uint32_t id = sim.particles().id[17];
   try {
     check_health(sim, e.total(), e.translational);
     FAIL() << "no error";
   } catch (const SimulationError& err) {
-    EXPECT_NE(std::string(err.what()).find("grain 17 has non-finite values"), std::string::npos) << err.what();
+    EXPECT_NE(std::string(err.what()).find("grain " + std::to_string(id) + " has non-finite values"),
+              std::string::npos)
+        << err.what();
   }
 }
 

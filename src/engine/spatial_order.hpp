@@ -1,0 +1,28 @@
+#pragma once
+// Reordering grains so that grains close in space are close in memory.
+//
+// Grains of a grown cluster are stored in growth order, which is spatially
+// random: every pair the force loop visits then touches two unrelated cache
+// lines. Sorting the grains along a Morton (Z-order) curve of their cells keeps
+// neighbours within a few kilobytes of each other, and it also makes the
+// schedule's index ranges compact regions of space (few pairs across parts).
+// Grain identity survives in Particles::id.
+#include <cstdint>
+#include <vector>
+
+#include "engine/box.hpp"
+#include "engine/particles.hpp"
+
+namespace dustsim {
+
+// The permutation (new position k holds old grain order[k]) that sorts grains
+// by the Morton key of the cell (side >= cell_size) they are in; ties keep index order.
+std::vector<std::uint32_t> spatial_order(const std::vector<Vec3>& positions, const Box& box, double cell_size);
+
+// Reorders every per-grain array of `p`: afterwards p[k] is the old p[order[k]].
+void permute(Particles& p, const std::vector<std::uint32_t>& order);
+
+// Interleaves the low 21 bits of x, y, z (x in the lowest bit).
+std::uint64_t morton_key(std::uint32_t x, std::uint32_t y, std::uint32_t z);
+
+}  // namespace dustsim
