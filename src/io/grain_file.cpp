@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <numeric>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -29,10 +30,15 @@ void write_grain_file(const std::string& path, nlohmann::json metadata, const Pa
   metadata["n"] = p.size();
   metadata["version"] = kGrainFileVersion;
   if (!metadata.contains("density")) throw std::logic_error("grain file metadata needs a density");
+  // Rows in id order, whatever order the engine keeps the grains in (it sorts
+  // them spatially): the same grain is on the same line of every file of a run.
+  std::vector<std::uint32_t> rows(p.size());
+  std::iota(rows.begin(), rows.end(), 0u);
+  std::sort(rows.begin(), rows.end(), [&](std::uint32_t a, std::uint32_t b) { return p.id[a] < p.id[b]; });
   write_file_atomically(path, [&](std::ostream& out) {
     out << kMagic << kGrainFileVersion << "\n# " << metadata.dump() << "\n" << kColumns << "\n";
     std::string row;
-    for (std::size_t i = 0; i < p.size(); ++i) {
+    for (const std::uint32_t i : rows) {
       row.clear();
       fmt::format_to(std::back_inserter(row), "{} {} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n",
                      p.id[i], static_cast<int>(p.origin[i]), p.radius[i], p.position[i].x, p.position[i].y,
