@@ -31,14 +31,16 @@ TEST(GrainFile, RoundTripIsExact) {
   EXPECT_EQ(f.metadata["kind"], "state");
   EXPECT_EQ(f.metadata["n"], 2);
   ASSERT_EQ(f.particles.size(), 2u);
+  // Rows are written in id order: the sample stores id 1 first, the file id 0.
   for (std::size_t i = 0; i < 2; ++i) {
-    EXPECT_EQ(f.particles.position[i], p.position[i]);
-    EXPECT_EQ(f.particles.velocity[i], p.velocity[i]);
-    EXPECT_EQ(f.particles.spin[i], p.spin[i]);
-    EXPECT_EQ(f.particles.radius[i], p.radius[i]);
-    EXPECT_EQ(f.particles.mass[i], p.mass[i]);
-    EXPECT_EQ(f.particles.id[i], p.id[i]);
-    EXPECT_EQ(f.particles.origin[i], p.origin[i]);
+    EXPECT_EQ(f.particles.id[i], i);
+    const std::size_t k = p.id[0] == i ? 0 : 1;  // the same grain in the sample
+    EXPECT_EQ(f.particles.position[i], p.position[k]);
+    EXPECT_EQ(f.particles.velocity[i], p.velocity[k]);
+    EXPECT_EQ(f.particles.spin[i], p.spin[k]);
+    EXPECT_EQ(f.particles.radius[i], p.radius[k]);
+    EXPECT_EQ(f.particles.mass[i], p.mass[k]);
+    EXPECT_EQ(f.particles.origin[i], p.origin[k]);
   }
   std::filesystem::remove(path);
 }
