@@ -49,61 +49,72 @@ inline double resistance_factor(double eta, double cap, double speed) {
   return -std::min(eta, cap / std::max(speed, DBL_MIN));
 }
 
-// One block's inputs, gathered into contiguous arrays (structure of arrays) by a
-// scalar loop, so the arithmetic loop reads only unit-stride data and vectorizes
-// without gather instructions (which g++ 12 does not emit for this loop).
-struct BlockInputs {
-  alignas(64) double dx[kPairBlock], dy[kPairBlock], dz[kPairBlock];     // x_i - x_j
-  alignas(64) double dvx[kPairBlock], dvy[kPairBlock], dvz[kPairBlock];  // v_i - v_j
-  alignas(64) double wix[kPairBlock], wiy[kPairBlock], wiz[kPairBlock];  // w_i
-  alignas(64) double wjx[kPairBlock], wjy[kPairBlock], wjz[kPairBlock];  // w_j
-  // Unlike grains only: radii and the pair's inertial constants.
-  alignas(64) double ri[kPairBlock], rj[kPairBlock], mass[kPairBlock], inertia[kPairBlock];
-};
-
 template <bool Uniform>
-void gather_block(const GrainArrays& g, const std::uint32_t* __restrict pair_i, const std::uint32_t* __restrict pair_j,
-                  BlockInputs& __restrict in) {
+std::size_t gather(const GrainArrays& g, const UniformPair& u, const std::uint32_t* __restrict pair_i,
+                   const std::uint32_t* __restrict pair_j, std::size_t next, std::size_t end,
+                   ContactBlock& __restrict in) {
   const double* __restrict x = g.position;
   const double* __restrict v = g.velocity;
   const double* __restrict w = g.spin;
-  for (int k = 0; k < kPairBlock; ++k) {
-    const std::size_t i = 3 * std::size_t{pair_i[k]}, j = 3 * std::size_t{pair_j[k]};
-    in.dx[k] = x[i] - x[j];
-    in.dy[k] = x[i + 1] - x[j + 1];
-    in.dz[k] = x[i + 2] - x[j + 2];
-    in.dvx[k] = v[i] - v[j];
-    in.dvy[k] = v[i + 1] - v[j + 1];
-    in.dvz[k] = v[i + 2] - v[j + 2];
-    in.wix[k] = w[i];
-    in.wiy[k] = w[i + 1];
-    in.wiz[k] = w[i + 2];
-    in.wjx[k] = w[j];
-    in.wjy[k] = w[j + 1];
-    in.wjz[k] = w[j + 2];
-    if constexpr (!Uniform) {
-      const std::uint32_t a = pair_i[k], b = pair_j[k];
-      in.ri[k] = g.radius[a];
-      in.rj[k] = g.radius[b];
+  int m = 0;
+  // Every pair is written to slot m; only a touching one advances m (no branch).
+  for (; next < end && m < kPairBlock; ++next) {
+    const std::uint32_t a = pair_i[next], b = pair_j[next];
+    const std::size_t i = 3 * std::size_t{a}, j = 3 * std::size_t{b};
+    const double dx = x[i] - x[j], dy = x[i + 1] - x[j + 1], dz = x[i + 2] - x[j + 2];
+    double reach;
+    if constexpr (Uniform) {
+      reach = u.reach;
+    } else {
+      in.ri[m] = g.radius[a];
+      in.rj[m] = g.radius[b];
+      reach = in.ri[m] + in.rj[m];
       // 2 m_i m_j / (m_i + m_j) = 2 / (1/m_i + 1/m_j); the same for the moments of inertia.
-      in.mass[k] = 2.0 / (g.inv_mass[a] + g.inv_mass[b]);
-      in.inertia[k] = 2.0 / (g.inv_inertia[a] + g.inv_inertia[b]);
+      in.mass[m] = 2.0 / (g.inv_mass[a] + g.inv_mass[b]);
+      in.inertia[m] = 2.0 / (g.inv_inertia[a] + g.inv_inertia[b]);
     }
+    in.i[m] = a;
+    in.j[m] = b;
+    in.dx[m] = dx;
+    in.dy[m] = dy;
+    in.dz[m] = dz;
+    in.dvx[m] = v[i] - v[j];
+    in.dvy[m] = v[i + 1] - v[j + 1];
+    in.dvz[m] = v[i + 2] - v[j + 2];
+    in.wix[m] = w[i];
+    in.wiy[m] = w[i + 1];
+    in.wiz[m] = w[i + 2];
+    in.wjx[m] = w[j];
+    in.wjy[m] = w[j + 1];
+    in.wjz[m] = w[j + 2];
+    m += dx * dx + dy * dy + dz * dz < reach * reach ? 1 : 0;
   }
+  in.count = m;
+  return next;
+}
+
+// Copies lane `from` of every input array the law reads to lane `to`.
+template <bool Uniform>
+void copy_lane(ContactBlock& in, int from, int to) {
+  for (double* a : {in.dx, in.dy, in.dz, in.dvx, in.dvy, in.dvz, in.wix, in.wiy, in.wiz, in.wjx, in.wjy, in.wjz})
+    a[to] = a[from];
+  if constexpr (!Uniform)
+    for (double* a : {in.ri, in.rj, in.mass, in.inertia}) a[to] = a[from];
 }
 
 template <bool Uniform>
-void evaluate_block(const GrainArrays& g, const KernelConstants& constants, const UniformPair& uniform,
-                    const std::uint32_t* pair_i, const std::uint32_t* pair_j, int lanes, BlockForces& __restrict out) {
-  BlockInputs in;
-  gather_block<Uniform>(g, pair_i, pair_j, in);
+void evaluate(const KernelConstants& constants, const UniformPair& uniform, ContactBlock& __restrict in,
+              BlockForces& __restrict out) {
+  if (in.count == 0) return;
+  // Whole vectors: the lanes up to the next multiple of 8 repeat lane 0.
+  const int lanes = (in.count + 7) / 8 * 8;
+  for (int k = in.count; k < lanes; ++k) copy_lane<Uniform>(in, 0, k);
   // The constants in locals: the compiler then knows the stores to `out` cannot
   // change them, and vectorizes.
   const KernelConstants c = constants;
   const UniformPair u = uniform;
-  int contacts = 0;
-#pragma omp simd reduction(+ : contacts)
-  for (int k = 0; k < kPairBlock; ++k) {
+#pragma omp simd
+  for (int k = 0; k < lanes; ++k) {
     double ri, rj, reach, reduced_radius, pair_mass, pair_inertia;
     if constexpr (Uniform) {
       ri = rj = u.radius;
@@ -121,12 +132,10 @@ void evaluate_block(const GrainArrays& g, const KernelConstants& constants, cons
     }
     // Geometry: d = x_i - x_j, n = d/|d|, overlap delta = R_i + R_j - |d|.
     const double dx = in.dx[k], dy = in.dy[k], dz = in.dz[k];
-    const double d2 = dx * dx + dy * dy + dz * dz;
-    const bool touch = d2 < reach * reach;
-    const double dist = std::sqrt(d2);
+    const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
     const double inv_dist = 1.0 / dist;
     const double nx = dx * inv_dist, ny = dy * inv_dist, nz = dz * inv_dist;
-    const double overlap = touch ? reach - dist : 0.0;
+    const double overlap = reach - dist;
     const double a = std::sqrt(overlap * reduced_radius);  // contact radius [m]
 
     // Normal force: Hertz + damping, f = 4/3 M sqrt(R_red delta) (delta + A d(delta)/dt),
@@ -172,26 +181,30 @@ void evaluate_block(const GrainArrays& g, const KernelConstants& constants, cons
                          dwn;
     const double kx = roll * wrx + twist * nx, ky = roll * wry + twist * ny, kz = roll * wrz + twist * nz;
 
-    out.fx[k] = touch ? fx : 0.0;
-    out.fy[k] = touch ? fy : 0.0;
-    out.fz[k] = touch ? fz : 0.0;
-    out.tix[k] = touch ? kx - li * cx : 0.0;
-    out.tiy[k] = touch ? ky - li * cy : 0.0;
-    out.tiz[k] = touch ? kz - li * cz : 0.0;
-    out.tjx[k] = touch ? -kx - lj * cx : 0.0;
-    out.tjy[k] = touch ? -ky - lj * cy : 0.0;
-    out.tjz[k] = touch ? -kz - lj * cz : 0.0;
-    contacts += (touch & (k < lanes)) ? 1 : 0;
+    out.fx[k] = fx;
+    out.fy[k] = fy;
+    out.fz[k] = fz;
+    out.tix[k] = kx - li * cx;
+    out.tiy[k] = ky - li * cy;
+    out.tiz[k] = kz - li * cz;
+    out.tjx[k] = -kx - lj * cx;
+    out.tjy[k] = -ky - lj * cy;
+    out.tjz[k] = -kz - lj * cz;
   }
-  out.contacts = contacts;
 }
 
 }  // namespace
 
-void evaluate_pair_block(const GrainArrays& grains, const KernelConstants& constants, const UniformPair* uniform,
-                         const std::uint32_t* pair_i, const std::uint32_t* pair_j, int lanes, BlockForces& out) {
-  if (uniform) evaluate_block<true>(grains, constants, *uniform, pair_i, pair_j, lanes, out);
-  else evaluate_block<false>(grains, constants, UniformPair{}, pair_i, pair_j, lanes, out);
+std::size_t gather_contacts(const GrainArrays& grains, const UniformPair* uniform, const std::uint32_t* pair_i,
+                            const std::uint32_t* pair_j, std::size_t next, std::size_t end, ContactBlock& block) {
+  return uniform ? gather<true>(grains, *uniform, pair_i, pair_j, next, end, block)
+                 : gather<false>(grains, UniformPair{}, pair_i, pair_j, next, end, block);
+}
+
+void evaluate_contacts(const KernelConstants& constants, const UniformPair* uniform, ContactBlock& block,
+                       BlockForces& out) {
+  if (uniform) evaluate<true>(constants, *uniform, block, out);
+  else evaluate<false>(constants, UniformPair{}, block, out);
 }
 
 }  // namespace dustsim

@@ -1,7 +1,8 @@
 #pragma once
-// The contact law of SPEC 2 for a block of listed pairs at once: the engine's
-// hot loop, written so the compiler vectorizes it (no branches: every lane
-// computes, a pair that does not overlap contributes exactly zero).
+// The contact law of SPEC 2 for blocks of contacts at once: the engine's hot
+// loop, in two passes per block: a scalar pass walks the listed pairs and
+// gathers the touching ones with their inputs into contiguous arrays, then an
+// arithmetic pass without branches evaluates them, vectorized by the compiler.
 //
 // ContactModel::evaluate (src/contact/) is the readable one-contact reference;
 // this kernel computes the same law term by term and is tested against it to
@@ -20,7 +21,7 @@
 
 namespace dustsim {
 
-// Pairs per block: a multiple of every vector width, small enough that a
+// Contacts per block: a multiple of every vector width, small enough that a
 // block's inputs and results stay in L1.
 inline constexpr int kPairBlock = 64;
 
@@ -67,19 +68,39 @@ struct UniformPair {
   static std::optional<UniformPair> detect(const Particles& p);
 };
 
-// What the pairs of one block do to their grains, one lane per pair (structure
-// of arrays): the force on i (on j it is minus that) and the torques on i and j.
+// Touching pairs gathered from a pair list, with the per-pair inputs of the
+// contact law in contiguous arrays (structure of arrays): the arithmetic loop
+// then reads only unit-stride data and vectorizes without gather instructions
+// (which g++ 12 does not emit for it), and spends no lanes on pairs apart.
+struct ContactBlock {
+  int count = 0;  // touching pairs in the block
+  alignas(64) std::uint32_t i[kPairBlock], j[kPairBlock];
+  alignas(64) double dx[kPairBlock], dy[kPairBlock], dz[kPairBlock];     // x_i - x_j [m]
+  alignas(64) double dvx[kPairBlock], dvy[kPairBlock], dvz[kPairBlock];  // v_i - v_j [m/s]
+  alignas(64) double wix[kPairBlock], wiy[kPairBlock], wiz[kPairBlock];  // w_i [rad/s]
+  alignas(64) double wjx[kPairBlock], wjy[kPairBlock], wjz[kPairBlock];  // w_j [rad/s]
+  // Unlike grains only: the radii and the pair's 2 m_i m_j/(m_i + m_j), 2 I_i I_j/(I_i + I_j).
+  alignas(64) double ri[kPairBlock], rj[kPairBlock], mass[kPairBlock], inertia[kPairBlock];
+};
+
+// What the contacts of one block do to their grains, one lane per contact: the
+// force on i (on j it is minus that) and the torques on i and j.
 struct BlockForces {
   alignas(64) double fx[kPairBlock], fy[kPairBlock], fz[kPairBlock];
   alignas(64) double tix[kPairBlock], tiy[kPairBlock], tiz[kPairBlock];
   alignas(64) double tjx[kPairBlock], tjy[kPairBlock], tjz[kPairBlock];
-  int contacts;  // real lanes that overlap
 };
 
-// Evaluates kPairBlock pairs (pair_i[k], pair_j[k]): every lane is computed (pad
-// unused ones with a valid pair); out.contacts counts overlapping pairs among the
-// first `lanes`. `uniform` may be null (grains differ: per-pair constants).
-void evaluate_pair_block(const GrainArrays& grains, const KernelConstants& constants, const UniformPair* uniform,
-                         const std::uint32_t* pair_i, const std::uint32_t* pair_j, int lanes, BlockForces& out);
+// Examines pairs (pair_i[k], pair_j[k]) for k = next, next + 1, ... < end and
+// gathers those that overlap (centre distance < R_i + R_j) into `block` until it
+// holds kPairBlock of them or the pairs run out; returns the first k not examined.
+// `uniform` may be null (grains differ: per-pair constants).
+std::size_t gather_contacts(const GrainArrays& grains, const UniformPair* uniform, const std::uint32_t* pair_i,
+                            const std::uint32_t* pair_j, std::size_t next, std::size_t end, ContactBlock& block);
+
+// The contact law for the block's block.count contacts (lanes up to the next
+// multiple of 8 are padded in `block` and computed, not meaningful).
+void evaluate_contacts(const KernelConstants& constants, const UniformPair* uniform, ContactBlock& block,
+                       BlockForces& out);
 
 }  // namespace dustsim

@@ -4,13 +4,6 @@
 
 namespace dustsim {
 
-void PairList::pad() {
-  if (count == 0) return;
-  const std::size_t padded = blocks() * kPairBlock;
-  i.resize(padded, i[count - 1]);
-  j.resize(padded, j[count - 1]);
-}
-
 int ForceSchedule::owner_of(std::size_t grain) const {
   int t = 0;
   while (t + 1 < parts() && grain >= parts_[t + 1].first_grain) ++t;
@@ -50,11 +43,6 @@ void ForceSchedule::build(const VerletList& list, const std::vector<Vec3>& posit
         }
       }
     }
-  }
-  for (ForcePart& p : parts_) {
-    p.both.pad();
-    p.own_i.pad();
-    p.own_j.pad();
   }
 }
 

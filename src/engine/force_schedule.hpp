@@ -25,21 +25,19 @@
 
 namespace dustsim {
 
-// Pairs (i[k], j[k]) for the block kernel, padded to whole blocks by repeating
-// the last pair (padding lanes are evaluated, never written).
+// Pairs (i[k], j[k]) for the block kernel.
 struct PairList {
   std::vector<std::uint32_t> i, j;
-  std::size_t count = 0;
 
-  std::size_t blocks() const { return (count + kPairBlock - 1) / kPairBlock; }
-  // Real pairs in block b.
-  int lanes(std::size_t b) const {
-    const std::size_t rest = count - b * kPairBlock;
-    return rest < static_cast<std::size_t>(kPairBlock) ? static_cast<int>(rest) : kPairBlock;
+  std::size_t size() const { return i.size(); }
+  void clear() {
+    i.clear();
+    j.clear();
   }
-  void clear() { i.clear(); j.clear(); count = 0; }
-  void add(std::uint32_t a, std::uint32_t b) { i.push_back(a); j.push_back(b); ++count; }
-  void pad();
+  void add(std::uint32_t a, std::uint32_t b) {
+    i.push_back(a);
+    j.push_back(b);
+  }
 };
 
 // A pair across the periodic boundary: x_i - x_j - shift is its minimum image.

@@ -174,31 +174,31 @@ std::size_t Simulation::part_forces(int t) {
   Vec3* torque = p.torque.data();
   const GrainArrays grains = GrainArrays::of(p);
   const UniformPair* uniform = uniform_ ? &*uniform_ : nullptr;
+  ContactBlock in;
   BlockForces b;
   std::size_t contacts = 0;
 
-  // Evaluates a list block by block and hands each real lane to `write`.
-  const auto each_pair = [&](const PairList& list, bool count_contacts, auto&& write) {
-    for (std::size_t block = 0; block < list.blocks(); ++block) {
-      const std::size_t base = block * kPairBlock;
-      const int lanes = list.lanes(block);
-      evaluate_pair_block(grains, constants_, uniform, list.i.data() + base, list.j.data() + base, lanes, b);
-      if (count_contacts) contacts += static_cast<std::size_t>(b.contacts);
-      for (int k = 0; k < lanes; ++k) write(list.i[base + k], list.j[base + k], k);
+  // Evaluates the touching pairs of a list block by block and hands each to `write`.
+  const auto each_contact = [&](const PairList& list, bool count_contacts, auto&& write) {
+    for (std::size_t next = 0; next < list.size();) {
+      next = gather_contacts(grains, uniform, list.i.data(), list.j.data(), next, list.size(), in);
+      evaluate_contacts(constants_, uniform, in, b);
+      if (count_contacts) contacts += static_cast<std::size_t>(in.count);
+      for (int k = 0; k < in.count; ++k) write(in.i[k], in.j[k], k);
     }
   };
-  each_pair(part.both, true, [&](std::uint32_t i, std::uint32_t j, int k) {
+  each_contact(part.both, true, [&](std::uint32_t i, std::uint32_t j, int k) {
     const Vec3 f{b.fx[k], b.fy[k], b.fz[k]};
     force[i] += f;
     force[j] -= f;
     torque[i] += Vec3{b.tix[k], b.tiy[k], b.tiz[k]};
     torque[j] += Vec3{b.tjx[k], b.tjy[k], b.tjz[k]};
   });
-  each_pair(part.own_i, true, [&](std::uint32_t i, std::uint32_t, int k) {
+  each_contact(part.own_i, true, [&](std::uint32_t i, std::uint32_t, int k) {
     force[i] += Vec3{b.fx[k], b.fy[k], b.fz[k]};
     torque[i] += Vec3{b.tix[k], b.tiy[k], b.tiz[k]};
   });
-  each_pair(part.own_j, false, [&](std::uint32_t, std::uint32_t j, int k) {
+  each_contact(part.own_j, false, [&](std::uint32_t, std::uint32_t j, int k) {
     force[j] -= Vec3{b.fx[k], b.fy[k], b.fz[k]};
     torque[j] += Vec3{b.tjx[k], b.tjy[k], b.tjz[k]};
   });

@@ -1,5 +1,5 @@
 // The vectorized block kernel against the one-contact reference law
-// (ContactModel::evaluate), pair by pair, for like and unlike grains, both
+// (ContactModel::evaluate), contact by contact, for like and unlike grains, both
 // friction regimes, and every model switch; and the force schedule's bookkeeping.
 #include <gtest/gtest.h>
 
@@ -65,27 +65,27 @@ void check_against_reference(const ModelSettings& settings, bool unlike, std::ui
   ASSERT_EQ(uniform.has_value(), !unlike);
   const GrainArrays grains = GrainArrays::of(p);
   const KernelConstants constants = KernelConstants::of(model);
-  int touching = 0, counted = 0;
-  for (int block = 0; block < 3; ++block) {
+  const auto touching = [&](std::uint32_t i, std::uint32_t j) {
+    return norm(p.position[i] - p.position[j]) < p.radius[i] + p.radius[j];
+  };
+  std::size_t expected = 0;
+  for (std::size_t k = 0; k < pairs.i.size(); ++k) expected += touching(pairs.i[k], pairs.j[k]) ? 1 : 0;
+
+  std::size_t gathered = 0;
+  int blocks = 0;
+  for (std::size_t next = 0; next < pairs.i.size(); ++blocks) {
+    ContactBlock in;
     BlockForces out;
-    const std::size_t base = static_cast<std::size_t>(block) * kPairBlock;
-    evaluate_pair_block(grains, constants, uniform ? &*uniform : nullptr, pairs.i.data() + base,
-                        pairs.j.data() + base, kPairBlock, out);
-    counted += out.contacts;
-    for (int k = 0; k < kPairBlock; ++k) {
-      const std::uint32_t i = pairs.i[base + k], j = pairs.j[base + k];
+    next = gather_contacts(grains, uniform ? &*uniform : nullptr, pairs.i.data(), pairs.j.data(), next,
+                           pairs.i.size(), in);
+    evaluate_contacts(constants, uniform ? &*uniform : nullptr, in, out);
+    gathered += static_cast<std::size_t>(in.count);
+    for (int k = 0; k < in.count; ++k) {
+      const std::uint32_t i = in.i[k], j = in.j[k];
+      ASSERT_TRUE(touching(i, j)) << "pair " << i << " " << j << " is apart";
       const Vec3 d = p.position[i] - p.position[j];
-      const double reach = p.radius[i] + p.radius[j];
       const Vec3 f{out.fx[k], out.fy[k], out.fz[k]}, ti{out.tix[k], out.tiy[k], out.tiz[k]},
           tj{out.tjx[k], out.tjy[k], out.tjz[k]};
-      if (norm(d) >= reach) {
-        // Apart: exactly nothing.
-        EXPECT_EQ(f, Vec3{});
-        EXPECT_EQ(ti, Vec3{});
-        EXPECT_EQ(tj, Vec3{});
-        continue;
-      }
-      ++touching;
       const ContactGeometry g = make_contact_geometry(d, norm(d), p.radius[i], p.radius[j], p.velocity[i],
                                                       p.velocity[j], p.spin[i], p.spin[j]);
       const PairInertia inertia{2.0 / (p.inv_mass[i] + p.inv_mass[j]), 2.0 / (p.inv_inertia[i] + p.inv_inertia[j])};
@@ -99,8 +99,9 @@ void check_against_reference(const ModelSettings& settings, bool unlike, std::ui
       expect_close(tj, ref.torque_j, tscale, 1e-12, "torque_j", k);
     }
   }
-  EXPECT_EQ(counted, touching);
-  EXPECT_GT(touching, kPairBlock);  // the random set really exercises contacts
+  EXPECT_EQ(gathered, expected);    // no touching pair skipped
+  EXPECT_GT(expected, kPairBlock);  // the random set really exercises contacts, over several blocks
+  EXPECT_GE(blocks, 2);
 }
 
 TEST(ContactKernel, MatchesReferenceLawForLikeGrains) { check_against_reference(ModelSettings{}, false, 1); }
@@ -122,19 +123,22 @@ TEST(ContactKernel, MatchesReferenceLawWithEverySwitch) {
   check_against_reference(no_damping, true, 6);
 }
 
-TEST(ContactKernel, CountsContactsOnlyInRealLanes) {
-  const ContactModel model(silica(), ModelSettings{});
-  const RandomPairs pairs = random_pairs(kPairBlock, false, 7);
+// A full block stops the gathering; the next call resumes where it stopped.
+TEST(ContactKernel, GatheringStopsAtAFullBlockAndResumes) {
+  const RandomPairs pairs = random_pairs(4 * kPairBlock, false, 7);
   const auto uniform = UniformPair::detect(pairs.grains);
-  BlockForces all, first_ten;
   const GrainArrays grains = GrainArrays::of(pairs.grains);
-  const KernelConstants c = KernelConstants::of(model);
-  evaluate_pair_block(grains, c, &*uniform, pairs.i.data(), pairs.j.data(), kPairBlock, all);
-  evaluate_pair_block(grains, c, &*uniform, pairs.i.data(), pairs.j.data(), 10, first_ten);
-  int expected = 0;
-  for (int k = 0; k < 10; ++k) expected += all.fx[k] != 0.0 ? 1 : 0;
-  EXPECT_EQ(first_ten.contacts, expected);
-  EXPECT_LT(first_ten.contacts, all.contacts);
+  ContactBlock first, second;
+  const std::size_t n = pairs.i.size();
+  const std::size_t stop = gather_contacts(grains, &*uniform, pairs.i.data(), pairs.j.data(), 0, n, first);
+  EXPECT_EQ(first.count, kPairBlock);
+  EXPECT_LT(stop, n);
+  EXPECT_EQ(first.i[kPairBlock - 1], pairs.i[stop - 1]);  // the last pair examined was the block's last contact
+  gather_contacts(grains, &*uniform, pairs.i.data(), pairs.j.data(), stop, n, second);
+  EXPECT_GT(second.i[0], first.i[kPairBlock - 1]);
+  ContactBlock none;
+  EXPECT_EQ(gather_contacts(grains, &*uniform, pairs.i.data(), pairs.j.data(), n, n, none), n);
+  EXPECT_EQ(none.count, 0);
 }
 
 TEST(ContactKernel, UniformPairNeedsEveryGrainAlike) {
@@ -167,20 +171,19 @@ TEST(ForceSchedule, EveryPairOnceAndGrainsTiled) {
       EXPECT_EQ(part.first_grain, covered);
       covered = part.last_grain;
       const auto owned = [&](std::uint32_t g) { return g >= part.first_grain && g < part.last_grain; };
-      for (std::size_t k = 0; k < part.both.count; ++k) {
+      for (std::size_t k = 0; k < part.both.size(); ++k) {
         EXPECT_TRUE(owned(part.both.i[k]) && owned(part.both.j[k]));
         once.insert({part.both.i[k], part.both.j[k]});
       }
-      for (std::size_t k = 0; k < part.own_i.count; ++k) {
+      for (std::size_t k = 0; k < part.own_i.size(); ++k) {
         EXPECT_TRUE(owned(part.own_i.i[k]) && !owned(part.own_i.j[k]));
         once.insert({part.own_i.i[k], part.own_i.j[k]});
       }
-      for (std::size_t k = 0; k < part.own_j.count; ++k) {
+      for (std::size_t k = 0; k < part.own_j.size(); ++k) {
         EXPECT_TRUE(!owned(part.own_j.i[k]) && owned(part.own_j.j[k]));
         own_j.insert({part.own_j.i[k], part.own_j.j[k]});
       }
       EXPECT_TRUE(part.periodic.empty());
-      EXPECT_EQ(part.both.i.size() % kPairBlock, 0u);
     }
     EXPECT_EQ(covered, p.size());
     EXPECT_EQ(once.size(), list.pair_count());
