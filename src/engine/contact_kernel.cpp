@@ -75,6 +75,7 @@ std::size_t gather(const GrainArrays& g, const UniformPair& u, const std::uint32
     }
     in.i[m] = a;
     in.j[m] = b;
+    in.pair[m] = static_cast<std::uint32_t>(next);
     in.dx[m] = dx;
     in.dy[m] = dy;
     in.dz[m] = dz;

@@ -75,6 +75,7 @@ struct UniformPair {
 struct ContactBlock {
   int count = 0;  // touching pairs in the block
   alignas(64) std::uint32_t i[kPairBlock], j[kPairBlock];
+  alignas(64) std::uint32_t pair[kPairBlock];  // each contact's index k in the pair list
   alignas(64) double dx[kPairBlock], dy[kPairBlock], dz[kPairBlock];     // x_i - x_j [m]
   alignas(64) double dvx[kPairBlock], dvy[kPairBlock], dvz[kPairBlock];  // v_i - v_j [m/s]
   alignas(64) double wix[kPairBlock], wiy[kPairBlock], wiz[kPairBlock];  // w_i [rad/s]

@@ -1,17 +1,23 @@
 #include "engine/force_schedule.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace dustsim {
 
+int ForceSchedule::parts_for(std::size_t grains) {
+  return static_cast<int>(std::clamp<std::size_t>(grains / kGrainsPerPart, 1, 4096));
+}
+
 int ForceSchedule::owner_of(std::size_t grain) const {
-  int t = 0;
-  while (t + 1 < parts() && grain >= parts_[t + 1].first_grain) ++t;
-  return t;
+  // Parts are contiguous and ascending: the last part starting at or before the grain.
+  const auto after = std::upper_bound(parts_.begin(), parts_.end(), grain,
+                                      [](std::size_t g, const ForcePart& p) { return g < p.first_grain; });
+  return static_cast<int>(after - parts_.begin()) - 1;
 }
 
 void ForceSchedule::build(const VerletList& list, const std::vector<Vec3>& positions, const Box& box, int parts) {
-  if (parts < 1) parts = 1;
+  if (parts <= 0) parts = parts_for(positions.size());
   parts_.resize(parts);
   for (int t = 0; t < parts; ++t) {
     ForcePart& p = parts_[t];
@@ -19,30 +25,36 @@ void ForceSchedule::build(const VerletList& list, const std::vector<Vec3>& posit
     p.last_grain = list.row_split(t + 1, parts);
     p.both.clear();
     p.own_i.clear();
-    p.own_j.clear();
+    p.incoming_grain.clear();
+    p.incoming_slot.clear();
     p.periodic.clear();
   }
   const double side = box.side;
+  cross_slots_ = 0;
   for (int ti = 0; ti < parts; ++ti) {
-    for (std::size_t i = parts_[ti].first_grain; i < parts_[ti].last_grain; ++i) {
+    ForcePart& part = parts_[ti];
+    part.first_cross = cross_slots_;
+    for (std::size_t i = part.first_grain; i < part.last_grain; ++i) {
       for (const std::uint32_t j : list.neighbors_of(i)) {
-        const int tj = owner_of(j);
+        const int tj = j < part.last_grain ? ti : owner_of(j);
         // The image shift L round(d / L) that Box::minimum_image subtracts.
         const Vec3 d = positions[i] - positions[j];
         const Vec3 shift{side * std::nearbyint(d.x / side), side * std::nearbyint(d.y / side),
                          side * std::nearbyint(d.z / side)};
         const auto a = static_cast<std::uint32_t>(i);
         if (!(shift == Vec3{})) {
-          parts_[ti].periodic.push_back({a, j, shift, true, ti == tj});
+          part.periodic.push_back({a, j, shift, true, ti == tj});
           if (tj != ti) parts_[tj].periodic.push_back({a, j, shift, false, true});
         } else if (tj == ti) {
-          parts_[ti].both.add(a, j);
+          part.both.add(a, j);
         } else {
-          parts_[ti].own_i.add(a, j);
-          parts_[tj].own_j.add(a, j);
+          parts_[tj].incoming_grain.push_back(j);
+          parts_[tj].incoming_slot.push_back(static_cast<std::uint32_t>(part.first_cross + part.own_i.size()));
+          part.own_i.add(a, j);
         }
       }
     }
+    cross_slots_ += part.own_i.size();
   }
 }
 

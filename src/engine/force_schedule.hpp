@@ -1,29 +1,37 @@
 #pragma once
-// Who evaluates which listed pair, so threads never write the same grain.
+// Who evaluates which listed pair, so that threads never write the same grain
+// and the result does not depend on the number of threads.
 //
-// The grains are split into contiguous index ranges ("parts"), one per thread,
-// holding about equal numbers of listed pairs. A part writes forces and torques
-// only to its own grains:
-//   - a pair with both grains in the part is evaluated once and written to both;
-//   - a pair across two parts is evaluated by both (the same code on the same
-//     inputs: the same bits), each writing its own grain's share.
-// No atomics and no per-thread force buffers; the sums are in a fixed order,
-// so a given thread count reproduces bit for bit. With one part every pair is
-// in `both`, in the Verlet list's order.
+// The grains (sorted along a space-filling curve, so index ranges are compact
+// regions of space) are split into contiguous index ranges, "parts", of about
+// kGrainsPerPart grains; their number depends on the grain count only, never
+// on the threads. Threads take parts one at a time (dynamic scheduling: a
+// slower core simply does fewer). A part writes forces only to its own grains:
+//   - a pair with both grains in the part is evaluated by it and written to both;
+//   - a pair across two parts is evaluated by the part owning i, which writes
+//     i's share and leaves j's share in a cross slot; after all parts are done,
+//     the part owning j adds the slots of its incoming pairs, in a fixed order.
+// Every grain's forces are therefore summed in the same order whichever thread
+// does the work: runs are bit-identical for any thread count. No atomics, no
+// per-thread force arrays.
 //
 // Pairs whose minimum image crosses the periodic boundary keep the image shift
 // found at the build (valid until the next rebuild: no pair moves by a
 // noticeable fraction of the box in between) and go through a separate, scalar
-// path; in the reference set-up (clusters far from the box faces) there are none.
+// path, evaluated by both parts when they differ; in the reference set-up
+// (clusters far from the box faces) there are none.
 #include <cstdint>
 #include <vector>
 
 #include "core/vec3.hpp"
 #include "engine/box.hpp"
-#include "engine/contact_kernel.hpp"
 #include "neighbor/verlet_list.hpp"
 
 namespace dustsim {
+
+// Grains per part: enough parts for dynamic load balance between threads, few
+// enough that most pairs stay inside one part.
+inline constexpr std::size_t kGrainsPerPart = 1024;
 
 // Pairs (i[k], j[k]) for the block kernel.
 struct PairList {
@@ -40,6 +48,11 @@ struct PairList {
   }
 };
 
+// What a cross pair does to its grain j: the force (minus the force on i) and the torque.
+struct CrossShare {
+  Vec3 force, torque;
+};
+
 // A pair across the periodic boundary: x_i - x_j - shift is its minimum image.
 struct PeriodicPair {
   std::uint32_t i, j;
@@ -49,24 +62,31 @@ struct PeriodicPair {
 
 struct ForcePart {
   std::size_t first_grain = 0, last_grain = 0;  // grains [first, last) belong to this part
-  PairList both;    // both grains here
-  PairList own_i;   // only i here: counts the contact
-  PairList own_j;   // only j here
+  PairList both;                 // both grains here
+  PairList own_i;                // i here, j in a later part; pair k leaves j's share in cross slot first_cross + k
+  std::size_t first_cross = 0;
+  // Cross slots whose share belongs to a grain of this part: incoming_grain[k] gets slot incoming_slot[k].
+  std::vector<std::uint32_t> incoming_grain, incoming_slot;
   std::vector<PeriodicPair> periodic;
 };
 
 class ForceSchedule {
  public:
-  // Splits the grains into `parts` ranges and sorts the list's pairs into them;
+  // Splits the grains into parts and sorts the list's pairs into them;
   // `positions` are those the list was built from (they fix the image shifts).
-  void build(const VerletList& list, const std::vector<Vec3>& positions, const Box& box, int parts);
+  // parts = 0: the number for the grain count (parts_for).
+  void build(const VerletList& list, const std::vector<Vec3>& positions, const Box& box, int parts = 0);
+  static int parts_for(std::size_t grains);
 
   int parts() const { return static_cast<int>(parts_.size()); }
   const ForcePart& part(int t) const { return parts_[t]; }
   int owner_of(std::size_t grain) const;
+  // Cross slots in all (own_i pairs of every part).
+  std::size_t cross_slots() const { return cross_slots_; }
 
  private:
   std::vector<ForcePart> parts_;
+  std::size_t cross_slots_ = 0;
 };
 
 }  // namespace dustsim

@@ -57,13 +57,15 @@ void Simulation::rebuild() {
 }
 
 void Simulation::reschedule() {
-  schedule_.build(neighbors_, neighbors_.reference_positions(), box_, settings_.threads);
+  schedule_.build(neighbors_, neighbors_.reference_positions(), box_);
+  cross_.assign(schedule_.cross_slots(), CrossShare{});
   uniform_ = UniformPair::detect(particles_);
 }
 
 void Simulation::compute_forces() {
   std::size_t contacts = 0;
   for (int t = 0; t < schedule_.parts(); ++t) contacts += part_forces(t);
+  for (int t = 0; t < schedule_.parts(); ++t) complete_forces(t);
   contacts_ = contacts;
 }
 
@@ -72,33 +74,51 @@ void Simulation::step() { run(1); }
 // Within a run the second half kick of one step and the first of the next use
 // the same forces, so they share one pass over the grains (the same additions
 // in the same order as two passes: the same bits); the full-step velocities
-// exist only between runs, where nothing else needs them.
+// exist only between runs, where nothing else needs them. Between runs the
+// force arrays hold every grain's complete force.
 void Simulation::run(std::uint64_t steps) {
   if (steps == 0) return;
-  if (schedule_.parts() > 1) {
+  if (settings_.threads > 1 && schedule_.parts() > 1) {
     run_threaded(steps);
     return;
   }
+  // One thread: the same parts, in order: the same bits as any thread count.
   for (std::uint64_t s = 0; s < steps; ++s) {
-    const bool moved = s == 0 ? kick_and_drift<false>(0) : kick_and_drift<true>(0);
+    bool moved = false;
+    for (int t = 0; t < schedule_.parts(); ++t) {
+      const bool m = s == 0 ? kick_and_drift<false>(t) : kick_and_drift<true>(t);
+      moved = moved || m;
+    }
     if (moved) rebuild();
-    contacts_ = part_forces(0);
+    std::size_t contacts = 0;
+    for (int t = 0; t < schedule_.parts(); ++t) contacts += part_forces(t);
+    contacts_ = contacts;
   }
-  kick(0);
+  for (int t = 0; t < schedule_.parts(); ++t) kick(t);
   steps_ += steps;
 }
 
 void Simulation::run_threaded(std::uint64_t steps) {
+  // The part count depends on the grain count only, which a run does not change.
   const int parts = schedule_.parts();
   std::vector<unsigned char> moved(parts, 0);
   std::vector<std::size_t> contacts(parts, 0);
   std::exception_ptr error;
-#pragma omp parallel num_threads(parts)
+#pragma omp parallel num_threads(settings_.threads)
   {
-    // Normally one part per thread; should OpenMP grant fewer threads, each takes several.
-    const int first = omp_get_thread_num(), stride = omp_get_num_threads();
+    const int me = omp_get_thread_num(), threads = omp_get_num_threads();
+#pragma omp single
+    if (thread_parts_.size() != static_cast<std::size_t>(threads) + 1 || thread_parts_.back() != parts)
+      thread_parts_ = even_split(parts, threads);
+    // implicit barrier
+    double busy = 0.0;  // this thread's seconds of work since the last balancing
+    const auto my_parts = [&](auto&& work) {
+      const double start = omp_get_wtime();
+      for (int t = thread_parts_[me]; t < thread_parts_[me + 1]; ++t) work(t);
+      busy += omp_get_wtime() - start;
+    };
     for (std::uint64_t s = 0; s < steps; ++s) {
-      for (int t = first; t < parts; t += stride) moved[t] = s == 0 ? kick_and_drift<false>(t) : kick_and_drift<true>(t);
+      my_parts([&](int t) { moved[t] = s == 0 ? kick_and_drift<false>(t) : kick_and_drift<true>(t); });
 #pragma omp barrier
       bool any_moved = false;
       for (int t = 0; t < parts; ++t) any_moved = any_moved || moved[t];
@@ -107,18 +127,25 @@ void Simulation::run_threaded(std::uint64_t steps) {
         {
           try {
             rebuild();
+            if (schedule_.parts() != parts) throw std::logic_error("the part count changed within a run");
           } catch (...) {
             error = std::current_exception();
           }
         }  // implicit barrier: every thread sees the new schedule and `error`
       }
       if (error) break;
-      for (int t = first; t < parts; t += stride) contacts[t] = part_forces(t);
-      // Other parts read this part's grains until they are done with their forces.
+      my_parts([&](int t) { contacts[t] = part_forces(t); });
+      // The forces are complete before any grain moves again or a cross share is read.
 #pragma omp barrier
+      if ((s + 1) % kBalanceInterval == 0) {
+        thread_busy_[me] = busy;
+        busy = 0.0;
+#pragma omp barrier
+#pragma omp single
+        balance_threads();
+      }
     }
-    if (!error)
-      for (int t = first; t < parts; t += stride) kick(t);
+    if (!error) my_parts([&](int t) { kick(t); });
   }
   if (error) std::rethrow_exception(error);
   steps_ += steps;
@@ -127,8 +154,39 @@ void Simulation::run_threaded(std::uint64_t steps) {
   contacts_ = total;
 }
 
+std::vector<int> Simulation::even_split(int parts, int threads) {
+  std::vector<int> split(threads + 1);
+  for (int t = 0; t <= threads; ++t) split[t] = static_cast<int>(static_cast<long>(parts) * t / threads);
+  thread_busy_.assign(threads, 0.0);
+  return split;
+}
+
+// Moves a part between neighbouring threads when one was busier than the other
+// by more than a part's worth of work: cores of a shared machine differ in
+// speed. Which thread evaluates a part never changes the result, only the time.
+void Simulation::balance_threads() {
+  std::vector<int>& split = thread_parts_;
+  for (std::size_t t = 0; t + 1 < thread_busy_.size(); ++t) {
+    const int mine = split[t + 1] - split[t], theirs = split[t + 2] - split[t + 1];
+    const double a = thread_busy_[t], b = thread_busy_[t + 1];
+    if (mine > 1 && a - b > a / mine) --split[t + 1];
+    else if (theirs > 1 && b - a > b / theirs) ++split[t + 1];
+  }
+}
+
+void Simulation::complete_forces(int t) {
+  const ForcePart& part = schedule_.part(t);
+  Particles& p = particles_;
+  for (std::size_t k = 0; k < part.incoming_grain.size(); ++k) {
+    const CrossShare& share = cross_[part.incoming_slot[k]];
+    p.force[part.incoming_grain[k]] += share.force;
+    p.torque[part.incoming_grain[k]] += share.torque;
+  }
+}
+
 template <bool FinishPrevious>
 bool Simulation::kick_and_drift(int t) {
+  if constexpr (FinishPrevious) complete_forces(t);
   const ForcePart& part = schedule_.part(t);
   Particles& p = particles_;
   const double dt = settings_.time_step, half_dt = 0.5 * dt;
@@ -156,6 +214,7 @@ bool Simulation::kick_and_drift(int t) {
 }
 
 void Simulation::kick(int t) {
+  complete_forces(t);
   const ForcePart& part = schedule_.part(t);
   Particles& p = particles_;
   const double half_dt = 0.5 * settings_.time_step;
@@ -172,6 +231,8 @@ std::size_t Simulation::part_forces(int t) {
   std::fill(p.torque.begin() + part.first_grain, p.torque.begin() + part.last_grain, Vec3{});
   Vec3* force = p.force.data();
   Vec3* torque = p.torque.data();
+  CrossShare* cross = cross_.data() + part.first_cross;
+  std::fill(cross, cross + part.own_i.size(), CrossShare{});  // pairs apart leave nothing
   const GrainArrays grains = GrainArrays::of(p);
   const UniformPair* uniform = uniform_ ? &*uniform_ : nullptr;
   ContactBlock in;
@@ -179,28 +240,26 @@ std::size_t Simulation::part_forces(int t) {
   std::size_t contacts = 0;
 
   // Evaluates the touching pairs of a list block by block and hands each to `write`.
-  const auto each_contact = [&](const PairList& list, bool count_contacts, auto&& write) {
+  const auto each_contact = [&](const PairList& list, auto&& write) {
     for (std::size_t next = 0; next < list.size();) {
       next = gather_contacts(grains, uniform, list.i.data(), list.j.data(), next, list.size(), in);
       evaluate_contacts(constants_, uniform, in, b);
-      if (count_contacts) contacts += static_cast<std::size_t>(in.count);
-      for (int k = 0; k < in.count; ++k) write(in.i[k], in.j[k], k);
+      contacts += static_cast<std::size_t>(in.count);
+      for (int k = 0; k < in.count; ++k) write(k);
     }
   };
-  each_contact(part.both, true, [&](std::uint32_t i, std::uint32_t j, int k) {
+  each_contact(part.both, [&](int k) {
     const Vec3 f{b.fx[k], b.fy[k], b.fz[k]};
-    force[i] += f;
-    force[j] -= f;
-    torque[i] += Vec3{b.tix[k], b.tiy[k], b.tiz[k]};
-    torque[j] += Vec3{b.tjx[k], b.tjy[k], b.tjz[k]};
+    force[in.i[k]] += f;
+    force[in.j[k]] -= f;
+    torque[in.i[k]] += Vec3{b.tix[k], b.tiy[k], b.tiz[k]};
+    torque[in.j[k]] += Vec3{b.tjx[k], b.tjy[k], b.tjz[k]};
   });
-  each_contact(part.own_i, true, [&](std::uint32_t i, std::uint32_t, int k) {
-    force[i] += Vec3{b.fx[k], b.fy[k], b.fz[k]};
-    torque[i] += Vec3{b.tix[k], b.tiy[k], b.tiz[k]};
-  });
-  each_contact(part.own_j, false, [&](std::uint32_t, std::uint32_t j, int k) {
-    force[j] -= Vec3{b.fx[k], b.fy[k], b.fz[k]};
-    torque[j] += Vec3{b.tjx[k], b.tjy[k], b.tjz[k]};
+  each_contact(part.own_i, [&](int k) {
+    const Vec3 f{b.fx[k], b.fy[k], b.fz[k]};
+    force[in.i[k]] += f;
+    torque[in.i[k]] += Vec3{b.tix[k], b.tiy[k], b.tiz[k]};
+    cross[in.pair[k]] = {-f, Vec3{b.tjx[k], b.tjy[k], b.tjz[k]}};
   });
 
   // Pairs across the periodic boundary: the one-contact reference law.

@@ -82,20 +82,31 @@ class Simulation {
   void reschedule();
   // Forces and torques of every grain, part by part (set-up and refresh).
   void compute_forces();
+  // Adds the shares of the cross pairs (schedule) to the part's grains: after
+  // every part_forces, their forces are then complete.
+  void complete_forces(int part);
   // The phases of a step for the grains of one part of the schedule:
   //   kick_and_drift: v += dt/2 F/m, w += dt/2 tau/I, x += dt v; true if a grain
   //                   has moved more than skin/2 since the last build; with
-  //                   FinishPrevious, first the previous step's second half kick;
-  //   part_forces:    zeroes the part's forces and torques and sums its pairs'
-  //                   contributions; returns the contacts it counts;
-  //   kick:           v += dt/2 F/m, w += dt/2 tau/I.
+  //                   FinishPrevious, first complete_forces and the previous
+  //                   step's second half kick;
+  //   part_forces:    zeroes the part's forces and torques, sums its pairs'
+  //                   contributions and fills its cross slots; returns the
+  //                   contacts it evaluated (each contact is evaluated once);
+  //   kick:           complete_forces, then v += dt/2 F/m, w += dt/2 tau/I.
   template <bool FinishPrevious>
   bool kick_and_drift(int part);
   std::size_t part_forces(int part);
   void kick(int part);
-  // Steps with one thread per part; the threads meet twice per step (after the
-  // drift: forces need every position; after the forces: before positions change).
+  // Steps with the threads taking parts one at a time; they meet twice per step
+  // (after the drift: forces need every position; after the forces: before
+  // positions change and cross shares are read).
   void run_threaded(std::uint64_t steps);
+  // Threads own contiguous runs of parts, thread t parts [thread_parts_[t], thread_parts_[t + 1]),
+  // re-balanced every kBalanceInterval steps from the time each thread was busy.
+  static constexpr std::uint64_t kBalanceInterval = 64;
+  std::vector<int> even_split(int parts, int threads);
+  void balance_threads();
 
   Particles particles_;
   Box box_;
@@ -104,8 +115,12 @@ class Simulation {
   VerletList neighbors_;
   std::uint64_t steps_ = 0;
   std::size_t contacts_ = 0;
-  // Which thread evaluates which pair (see force_schedule.hpp): one part per thread.
+  // Which part evaluates which pair (see force_schedule.hpp), and the cross
+  // pairs' shares for their second grains.
   ForceSchedule schedule_;
+  std::vector<CrossShare> cross_;
+  std::vector<int> thread_parts_;
+  std::vector<double> thread_busy_;
   KernelConstants constants_;
   std::optional<UniformPair> uniform_;  // set when all grains are alike
 };

@@ -1,6 +1,7 @@
 #include "neighbor/verlet_list.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace dustsim {
 
@@ -27,10 +28,15 @@ void VerletList::add_pairs_of(std::size_t i, const std::vector<Vec3>& positions,
   const Vec3& xi = positions[i];
   const double reach_i = radii[i] + skin_;
   const std::size_t first = neighbors_.size();
+  // Positions are unwrapped: only a separation longer than half the box can have
+  // a shorter periodic image (rare: the division-free test decides the rest).
+  const double half_side = 0.5 * box.side;
   auto consider = [&](std::uint32_t j) {
     if (j <= i) return;
     const double cut = reach_i + radii[j];
-    if (norm2(box.minimum_image(xi - positions[j])) < cut * cut) neighbors_.push_back(j);
+    Vec3 d = xi - positions[j];
+    if (std::fabs(d.x) > half_side || std::fabs(d.y) > half_side || std::fabs(d.z) > half_side) d = box.minimum_image(d);
+    if (norm2(d) < cut * cut) neighbors_.push_back(j);
   };
 
   const int nc = cells_.cells_per_side();

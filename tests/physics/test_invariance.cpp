@@ -106,18 +106,24 @@ TEST(Invariance, VerletSkinChangesOnlyRebuildTiming) {
   EXPECT_EQ(max_mismatch(a.particles(), b.particles(), [](const Vec3& x) { return x; }), 0.0);
 }
 
-TEST(Invariance, ThreadCount) {
-  const Simulation one = simulate(clump(), 0.1e-6, 1);
-  const Simulation two = simulate(clump(), 0.1e-6, 2);
-  const Simulation two_again = simulate(clump(), 0.1e-6, 2);
-  const Simulation three = simulate(clump(), 0.1e-6, 3);
+// The force schedule's parts depend on the grain count only and every grain's
+// forces are summed in the same order whichever thread evaluates them: any
+// thread count gives the same bits.
+TEST(Invariance, ThreadCountChangesNothing) {
+  // Enough grains for several parts (force_schedule.hpp), and a run long enough for rebuilds.
+  const Particles p = test::random_clump(silica(), 4000, kCentre, 2.0, 1e6, 11);
+  const Simulation one = simulate(p, 0.1e-6, 1);
+  const Simulation two = simulate(p, 0.1e-6, 2);
+  const Simulation three = simulate(p, 0.1e-6, 3);
+  ASSERT_GT(ForceSchedule::parts_for(p.size()), 1);
+  EXPECT_GT(one.neighbors().builds(), 1u);
   const auto same = [](const Vec3& x) { return x; };
-  // A fixed split of the grains into parts and a fixed order of summing each
-  // grain's pair forces: the same thread count reproduces bit for bit.
-  EXPECT_EQ(max_mismatch(two.particles(), two_again.particles(), same), 0.0);
-  // Another thread count sums each grain's forces in another order: round-off only.
-  EXPECT_LT(max_mismatch(one.particles(), two.particles(), same), kTolerance);
-  EXPECT_LT(max_mismatch(one.particles(), three.particles(), same), kTolerance);
+  EXPECT_EQ(max_mismatch(one.particles(), two.particles(), same), 0.0);
+  EXPECT_EQ(max_mismatch(one.particles(), three.particles(), same), 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    ASSERT_EQ(one.particles().velocity[i], three.particles().velocity[i]);
+    ASSERT_EQ(one.particles().spin[i], three.particles().spin[i]);
+  }
   EXPECT_EQ(one.contact_count(), two.contact_count());
   EXPECT_EQ(one.contact_count(), three.contact_count());
 }

@@ -153,7 +153,8 @@ TEST(ContactKernel, UniformPairNeedsEveryGrainAlike) {
 }
 
 // Every listed pair lands exactly once in `both` or in `own_i` of the part that
-// owns i, and its partner entry in `own_j` of the part owning j; parts tile the grains.
+// owns i; each own_i pair's cross slot is incoming to exactly the part owning j,
+// for grain j; parts tile the grains.
 TEST(ForceSchedule, EveryPairOnceAndGrainsTiled) {
   const Material m = silica();
   const Particles p = test::random_clump(m, 1000, {5e-5, 5e-5, 5e-5}, 0.0, 0.0, 3);
@@ -164,38 +165,47 @@ TEST(ForceSchedule, EveryPairOnceAndGrainsTiled) {
     ForceSchedule s;
     s.build(list, p.position, box, parts);
     ASSERT_EQ(s.parts(), parts);
-    std::size_t covered = 0;
-    std::multiset<std::pair<std::uint32_t, std::uint32_t>> once, own_j;
+    std::size_t covered = 0, slots = 0;
+    std::multiset<std::pair<std::uint32_t, std::uint32_t>> once;
+    std::vector<std::uint32_t> slot_grain(s.cross_slots(), ~0u), slot_taken(s.cross_slots(), 0);
     for (int t = 0; t < parts; ++t) {
       const ForcePart& part = s.part(t);
       EXPECT_EQ(part.first_grain, covered);
       covered = part.last_grain;
+      for (std::size_t g = part.first_grain; g < part.last_grain; ++g) ASSERT_EQ(s.owner_of(g), t);
       const auto owned = [&](std::uint32_t g) { return g >= part.first_grain && g < part.last_grain; };
       for (std::size_t k = 0; k < part.both.size(); ++k) {
         EXPECT_TRUE(owned(part.both.i[k]) && owned(part.both.j[k]));
         once.insert({part.both.i[k], part.both.j[k]});
       }
+      EXPECT_EQ(part.first_cross, slots);
       for (std::size_t k = 0; k < part.own_i.size(); ++k) {
         EXPECT_TRUE(owned(part.own_i.i[k]) && !owned(part.own_i.j[k]));
         once.insert({part.own_i.i[k], part.own_i.j[k]});
+        slot_grain[slots++] = part.own_i.j[k];
       }
-      for (std::size_t k = 0; k < part.own_j.size(); ++k) {
-        EXPECT_TRUE(!owned(part.own_j.i[k]) && owned(part.own_j.j[k]));
-        own_j.insert({part.own_j.i[k], part.own_j.j[k]});
+      for (std::size_t k = 0; k < part.incoming_grain.size(); ++k) {
+        EXPECT_TRUE(owned(part.incoming_grain[k]));
+        ++slot_taken.at(part.incoming_slot[k]);
       }
       EXPECT_TRUE(part.periodic.empty());
     }
     EXPECT_EQ(covered, p.size());
-    EXPECT_EQ(once.size(), list.pair_count());
+    EXPECT_EQ(slots, s.cross_slots());
     std::multiset<std::pair<std::uint32_t, std::uint32_t>> listed;
     for (std::size_t i = 0; i < p.size(); ++i)
       for (const std::uint32_t j : list.neighbors_of(i)) listed.insert({static_cast<std::uint32_t>(i), j});
     EXPECT_EQ(once, listed);
-    if (parts == 1) EXPECT_TRUE(own_j.empty());
-    else EXPECT_FALSE(own_j.empty());
-    // Each cross-part pair appears as own_i in one part and own_j in another.
-    for (const auto& q : own_j) EXPECT_EQ(once.count(q), 1u);
+    if (parts == 1) EXPECT_EQ(s.cross_slots(), 0u);
+    else EXPECT_GT(s.cross_slots(), 0u);
+    // Every slot is read exactly once, by its pair's grain j.
+    for (std::size_t k = 0; k < s.cross_slots(); ++k) EXPECT_EQ(slot_taken[k], 1u) << "slot " << k;
+    for (int t = 0; t < parts; ++t)
+      for (std::size_t k = 0; k < s.part(t).incoming_grain.size(); ++k)
+        EXPECT_EQ(s.part(t).incoming_grain[k], slot_grain[s.part(t).incoming_slot[k]]);
   }
+  EXPECT_EQ(ForceSchedule::parts_for(14400), 14);
+  EXPECT_EQ(ForceSchedule::parts_for(10), 1);
 }
 
 // A clump straddling a corner of the periodic box: its pairs go to the periodic
