@@ -16,6 +16,7 @@ packages=(
   clang libclang-rt-14-dev libomp-dev            # clang builds: fuzzers, sanitizers, LLVM OpenMP
   python3 python3-numpy python3-matplotlib       # plots (scripts/)
   openmpi-bin                                    # mpirun for distributed sweeps (tested)
+  time                                           # /usr/bin/time: peak memory in the benchmarks (bench/)
 )
 
 missing=()
