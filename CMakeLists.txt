@@ -54,14 +54,15 @@ if(DUSTSIM_WERROR)
   target_compile_options(dustsim_warnings INTERFACE -Werror)
 endif()
 
-# Code version recorded in every result file.
-execute_process(COMMAND git describe --always --dirty --tags
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE DUSTSIM_GIT_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT DUSTSIM_GIT_VERSION)
-  set(DUSTSIM_GIT_VERSION "unknown")
-endif()
-configure_file(src/core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/dustsim/version.hpp @ONLY)
+# Code version recorded in every result file: git describe, refreshed at every
+# build (a version taken at configure time goes stale with the next commit).
+set(DUSTSIM_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/dustsim/version.hpp)
+set(DUSTSIM_VERSION_COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+    -DINPUT=${CMAKE_SOURCE_DIR}/src/core/version.hpp.in -DOUTPUT=${DUSTSIM_VERSION_HEADER}
+    -DPROJECT_VERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/write_version.cmake)
+execute_process(COMMAND ${DUSTSIM_VERSION_COMMAND})
+add_custom_target(dustsim_version COMMAND ${DUSTSIM_VERSION_COMMAND} BYPRODUCTS ${DUSTSIM_VERSION_HEADER}
+                  COMMENT "Code version for the results")
 
 add_subdirectory(src)
 add_subdirectory(app)

@@ -35,6 +35,7 @@ add_library(dustsim_core STATIC
 )
 target_include_directories(dustsim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_compile_options(dustsim_core PRIVATE -fno-math-errno -fno-trapping-math)
+add_dependencies(dustsim_core dustsim_version)
 target_link_libraries(dustsim_core
   PUBLIC fmt::fmt PNG::PNG nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX Threads::Threads
   PRIVATE dustsim_warnings)
