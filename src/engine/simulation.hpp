@@ -33,7 +33,8 @@ struct SimulationSettings {
   int threads = 1;            // OpenMP threads for forces and integration; 0: all available cores
   // Reorder the grains along a space-filling curve at every neighbour-list
   // build (spatial_order.hpp): much faster for clusters stored in growth order.
-  // Grain indices then change between runs; Particles::id stays.
+  // Grain indices then change (at construction, refresh() and rebuilds, never
+  // within a step); Particles::id stays with the grain.
   bool sort_grains = true;
 };
 
