@@ -1,5 +1,8 @@
 #pragma once
 // The immutable description of one contact that every force term reads (SPEC 2).
+#include <algorithm>
+#include <cmath>
+
 #include "core/vec3.hpp"
 
 namespace dustsim {
@@ -35,12 +38,14 @@ inline ContactGeometry make_contact_geometry(const Vec3& separation, double dist
                                              const Vec3& spin_i, const Vec3& spin_j) {
   ContactGeometry g;
   g.normal = separation / distance;
-  g.overlap = radius_i + radius_j - distance;
+  g.overlap = radius_i + radius_j - distance;  // negative for grains apart (callers may ask)
   const Vec3 dv = vel_i - vel_j;
   const double vn = dot(dv, g.normal);
   g.overlap_rate = -vn;
   g.reduced_radius = radius_i * radius_j / (radius_i + radius_j);
-  g.contact_radius = std::sqrt(g.overlap * g.reduced_radius);
+  // Floored at 0: a caller's d^2 < (R_i + R_j)^2 test can pass while sqrt rounds
+  // d up to R_i + R_j plus an ulp, and a = sqrt(-x) would poison the forces.
+  g.contact_radius = std::sqrt(std::max(g.overlap, 0.0) * g.reduced_radius);
   g.lever_i = radius_i - 0.5 * g.overlap;
   g.lever_j = radius_j - 0.5 * g.overlap;
   const Vec3 vc = dv - cross(g.lever_i * spin_i + g.lever_j * spin_j, g.normal);

@@ -17,7 +17,8 @@ struct Params {
 };
 
 inline double force(const ContactGeometry& g, const Params& p) {
-  const double f = 4.0 / 3.0 * p.reduced_modulus * std::sqrt(g.reduced_radius * g.overlap) *
+  // sqrt(R_red delta), floored at 0 for an overlap of -1 ulp (see make_contact_geometry).
+  const double f = 4.0 / 3.0 * p.reduced_modulus * std::sqrt(g.reduced_radius * std::max(g.overlap, 0.0)) *
                    (g.overlap + p.damping_time * g.overlap_rate);
   return p.clip_at_zero ? std::max(f, 0.0) : f;
 }

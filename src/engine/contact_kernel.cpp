@@ -136,7 +136,9 @@ void evaluate(const KernelConstants& constants, const UniformPair& uniform, Cont
     const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
     const double inv_dist = 1.0 / dist;
     const double nx = dx * inv_dist, ny = dy * inv_dist, nz = dz * inv_dist;
-    const double overlap = reach - dist;
+    // Gathered pairs have d^2 < (R_i + R_j)^2, yet sqrt may round d up to R_i + R_j
+    // plus an ulp: floor the overlap at 0 so the contact radius is never sqrt(-x).
+    const double overlap = std::max(reach - dist, 0.0);
     const double a = std::sqrt(overlap * reduced_radius);  // contact radius [m]
 
     // Normal force: Hertz + damping, f = 4/3 M sqrt(R_red delta) (delta + A d(delta)/dt),
