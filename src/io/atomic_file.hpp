@@ -1,6 +1,6 @@
 #pragma once
 // Writing files so that a crash never leaves a half-written file under the final
-// name: write to "<path>.tmp", flush, close, then rename over the target.
+// name: write to "<path>.tmp.<pid>", flush, close, then rename over the target.
 #include <functional>
 #include <ostream>
 #include <string>
