@@ -191,9 +191,8 @@ bool Simulation::kick_and_drift(int t) {
   Particles& p = particles_;
   const double dt = settings_.time_step, half_dt = 0.5 * dt;
   const std::vector<Vec3>& reference = neighbors_.reference_positions();
-  // A grain that has moved skin/2 since the build may have come within reach of
-  // another that moved skin/2 towards it: rebuild.
-  const double limit2 = 0.25 * neighbors_.skin() * neighbors_.skin();
+  // The Verlet list's own rebuild criterion, checked here while the grains move.
+  const double limit2 = neighbors_.rebuild_distance2();
   bool moved = false;
   for (std::size_t i = part.first_grain; i < part.last_grain; ++i) {
     const double kick_v = half_dt * p.inv_mass[i], kick_w = half_dt * p.inv_inertia[i];

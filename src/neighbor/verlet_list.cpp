@@ -76,7 +76,7 @@ std::size_t VerletList::row_split(int part, int parts) const {
 
 bool VerletList::needs_rebuild(const Particles& particles) const {
   if (reference_positions_.size() != particles.size()) return true;
-  const double limit2 = 0.25 * skin_ * skin_;
+  const double limit2 = rebuild_distance2();
   for (std::size_t i = 0; i < particles.size(); ++i)
     if (norm2(particles.position[i] - reference_positions_[i]) > limit2) return true;
   return false;

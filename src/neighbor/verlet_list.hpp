@@ -25,6 +25,9 @@ class VerletList {
   const std::vector<Vec3>& reference_positions() const { return reference_positions_; }
   // True when a grain has moved more than skin/2 since the last build.
   bool needs_rebuild(const Particles& particles) const;
+  // (skin/2)^2: a grain displaced farther than this from its reference position
+  // may have come within reach of another unseen. The engine checks it per part.
+  double rebuild_distance2() const { return 0.25 * skin_ * skin_; }
 
   std::span<const std::uint32_t> neighbors_of(std::size_t i) const {
     return {neighbors_.data() + start_[i], neighbors_.data() + start_[i + 1]};
