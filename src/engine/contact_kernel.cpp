@@ -49,6 +49,11 @@ inline double resistance_factor(double eta, double cap, double speed) {
   return -std::min(eta, cap / std::max(speed, DBL_MIN));
 }
 
+// Pairs between a prefetch and its use: about a memory latency of gather work
+// (measured at 2 x 250,000 grains, one thread: 12 to 64 all gain 25 % over none, 24-40 best;
+// no change at 2 x 7200, where everything is in cache).
+constexpr std::size_t kPrefetchAhead = 32;
+
 template <bool Uniform>
 std::size_t gather(const GrainArrays& g, const UniformPair& u, const std::uint32_t* __restrict pair_i,
                    const std::uint32_t* __restrict pair_j, std::size_t next, std::size_t end,
@@ -60,6 +65,12 @@ std::size_t gather(const GrainArrays& g, const UniformPair& u, const std::uint32
   // Every pair is written to slot m; only a touching one advances m (no branch).
   for (; next < end && m < kPairBlock; ++next) {
     const std::uint32_t a = pair_i[next], b = pair_j[next];
+    // Partner j of a pair kPrefetchAhead places on: in a large cluster it is often
+    // far away in memory (where the space-filling curve jumps); ask for its lines now.
+    const std::size_t ahead = 3 * std::size_t{pair_j[std::min(next + kPrefetchAhead, end - 1)]};
+    __builtin_prefetch(x + ahead);
+    __builtin_prefetch(v + ahead);
+    __builtin_prefetch(w + ahead);
     const std::size_t i = 3 * std::size_t{a}, j = 3 * std::size_t{b};
     const double dx = x[i] - x[j], dy = x[i + 1] - x[j + 1], dz = x[i + 2] - x[j + 2];
     double reach;
