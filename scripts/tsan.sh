@@ -10,7 +10,7 @@ archer=$(ls /usr/lib/llvm-*/lib/libarcher.so 2>/dev/null | head -n 1 || true)
 [ -n "$archer" ] && export OMP_TOOL_LIBRARIES="$archer"
 # libomp is not built with TSan: tests/tsan.supp ignores the locks it takes itself.
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tests/tsan.supp"
-build/tsan/dustsim_tests --gtest_filter='Invariance.ThreadCount:CollisionJob.*:Checkpoint.*'
+build/tsan/dustsim_tests --gtest_filter='Invariance.ThreadCount*:Invariance.Sweep*:CollisionJob.*:Checkpoint.*'
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 build/tsan/dustsim collide --set n=600 --set t_end=5e-8 --set threads=2 --set output.pictures=false --out "$work/run" --quiet

@@ -128,5 +128,32 @@ TEST(Invariance, ThreadCountChangesNothing) {
   EXPECT_EQ(one.contact_count(), three.contact_count());
 }
 
+// A run sweeps the parts, moving each right after its forces where no other
+// part still reads it (force_schedule.hpp); single steps (run(1)) move no grain
+// before every force is done. Both must give the same bits, for a clump inside
+// the box and for one straddling its corner (periodic pairs read both ways),
+// on one thread and on two.
+TEST(Invariance, SweepingThePartsEqualsSingleSteps) {
+  const int steps = 200;
+  for (const Vec3 centre : {kCentre, Vec3{0, 0, 0}}) {
+    Particles p = test::random_clump(silica(), 3000, centre, 2.0, 1e6, 12);
+    for (Vec3& x : p.position) x = Vec3{Box{kBox}.fold(x.x), Box{kBox}.fold(x.y), Box{kBox}.fold(x.z)};
+    ASSERT_GT(ForceSchedule::parts_for(p.size()), 1);
+    const ModelSettings s;
+    for (const int threads : {1, 2}) {
+      Simulation swept(p, Box{kBox}, ContactModel(silica(), s), {s.time_step, 0.02e-6, threads});
+      Simulation stepped(p, Box{kBox}, ContactModel(silica(), s), {s.time_step, 0.02e-6, threads});
+      swept.run(steps);
+      for (int k = 0; k < steps; ++k) stepped.step();
+      ASSERT_GT(swept.neighbors().builds(), 1u);
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        ASSERT_EQ(swept.particles().position[i], stepped.particles().position[i]) << "grain " << i;
+        ASSERT_EQ(swept.particles().velocity[i], stepped.particles().velocity[i]) << "grain " << i;
+        ASSERT_EQ(swept.particles().spin[i], stepped.particles().spin[i]) << "grain " << i;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace dustsim

@@ -183,7 +183,15 @@ TEST(ForceSchedule, EveryPairOnceAndGrainsTiled) {
         EXPECT_TRUE(owned(part.own_i.i[k]) && !owned(part.own_i.j[k]));
         once.insert({part.own_i.i[k], part.own_i.j[k]});
         slot_grain[slots++] = part.own_i.j[k];
+        // This part reads j's grain: the part owning j may not move before this one is done.
+        const ForcePart& of_j = s.part(s.owner_of(part.own_i.j[k]));
+        EXPECT_LE(of_j.lowest_reader, t);
+        EXPECT_GE(of_j.highest_reader, t);
+        EXPECT_FALSE(of_j.moves_after_forces(s.owner_of(part.own_i.j[k]), t + 1));
       }
+      // Readers are earlier parts only (no periodic pairs here): a sweep from part 0 moves every part.
+      EXPECT_EQ(part.highest_reader, t);
+      EXPECT_TRUE(part.moves_after_forces(t, 0));
       for (std::size_t k = 0; k < part.incoming_grain.size(); ++k) {
         EXPECT_TRUE(owned(part.incoming_grain[k]));
         ++slot_taken.at(part.incoming_slot[k]);
@@ -230,6 +238,13 @@ TEST(ForceSchedule, PairsAcrossTheBoxFacesKeepTheirImageShift) {
     }
   EXPECT_GT(periodic_i, 0u);
   EXPECT_EQ(periodic_i, periodic_j);  // each periodic pair written once on each side
+  // A periodic pair across the two parts is read by both: part 0 must wait for part 1.
+  bool across = false;
+  for (const PeriodicPair& q : s.part(0).periodic) across = across || !q.write_j;
+  ASSERT_TRUE(across);
+  EXPECT_EQ(s.part(0).highest_reader, 1);
+  EXPECT_FALSE(s.part(0).moves_after_forces(0, 0));
+  EXPECT_EQ(s.part(1).lowest_reader, 0);
 }
 
 }  // namespace
