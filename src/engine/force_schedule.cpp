@@ -28,12 +28,8 @@ void ForceSchedule::build(const VerletList& list, const std::vector<Vec3>& posit
     p.incoming_grain.clear();
     p.incoming_slot.clear();
     p.periodic.clear();
-    p.lowest_reader = p.highest_reader = t;
+    p.highest_reader = t;
   }
-  const auto reads = [&](int reader, int read) {
-    parts_[read].lowest_reader = std::min(parts_[read].lowest_reader, reader);
-    parts_[read].highest_reader = std::max(parts_[read].highest_reader, reader);
-  };
   const double side = box.side;
   cross_slots_ = 0;
   for (int ti = 0; ti < parts; ++ti) {
@@ -51,8 +47,7 @@ void ForceSchedule::build(const VerletList& list, const std::vector<Vec3>& posit
           part.periodic.push_back({a, j, shift, true, ti == tj});
           if (tj != ti) {
             parts_[tj].periodic.push_back({a, j, shift, false, true});
-            reads(ti, tj);
-            reads(tj, ti);
+            part.highest_reader = std::max(part.highest_reader, tj);  // tj > ti (j > i) reads grain i
           }
         } else if (tj == ti) {
           part.both.add(a, j);
@@ -60,7 +55,6 @@ void ForceSchedule::build(const VerletList& list, const std::vector<Vec3>& posit
           parts_[tj].incoming_grain.push_back(j);
           parts_[tj].incoming_slot.push_back(static_cast<std::uint32_t>(part.first_cross + part.own_i.size()));
           part.own_i.add(a, j);
-          reads(ti, tj);
         }
       }
     }

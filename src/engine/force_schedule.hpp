@@ -15,12 +15,13 @@
 // does the work: runs are bit-identical for any thread count. No atomics, no
 // per-thread force arrays.
 //
-// A step can then run as one sweep over the parts: a part's forces read the
-// positions of its own grains and of later parts' only (cross pairs are
-// evaluated by the earlier part), so right after part t's forces, once no
-// other part will read t's grains in this step, t can kick and drift to the
-// next step while its data is still in cache. ForcePart::moves_after_forces
-// says when; the other parts move after all forces are done.
+// A step can then run as one sweep over the parts (Simulation::run, one
+// thread): a part's forces read the positions of its own grains and of later
+// parts' only (cross pairs are evaluated by the earlier part), so right after
+// part t's forces, once no later part will read t's grains in this step (only
+// periodic pairs do that), t can kick and drift to the next step while its
+// data is still in cache. ForcePart::moves_after_forces says when; the other
+// parts move after the sweep.
 //
 // Pairs whose minimum image crosses the periodic boundary keep the image shift
 // found at the build (valid until the next rebuild: no pair moves by a
@@ -75,17 +76,14 @@ struct ForcePart {
   // Cross slots whose share belongs to a grain of this part: incoming_grain[k] gets slot incoming_slot[k].
   std::vector<std::uint32_t> incoming_grain, incoming_slot;
   std::vector<PeriodicPair> periodic;
-  // The parts whose force evaluation reads this part's grains, besides itself
-  // (earlier parts through own_i, either part through periodic pairs): their
-  // lowest and highest index (this part's own index when there are none).
-  int lowest_reader = 0, highest_reader = 0;
+  // The last part whose force evaluation reads this part's grains (through a
+  // periodic pair; own_i pairs are read by earlier parts only); this part's
+  // own index when there is none.
+  int highest_reader = 0;
 
-  // Whether a thread sweeping parts first_swept, first_swept + 1, ... (forces,
-  // then kick and drift) may move this part's grains right after its forces:
-  // every part that reads them is in the sweep and no later than this one.
-  bool moves_after_forces(int index, int first_swept) const {
-    return lowest_reader >= first_swept && highest_reader <= index;
-  }
+  // Whether a sweep over the parts in order (forces, then kick and drift) may
+  // move this part's grains right after its forces: no later part reads them.
+  bool moves_after_forces(int index) const { return highest_reader <= index; }
 };
 
 class ForceSchedule {

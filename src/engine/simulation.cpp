@@ -77,11 +77,16 @@ void Simulation::step() { run(1); }
 // exist only between runs, where nothing else needs them. Between runs the
 // force arrays hold every grain's complete force.
 //
-// A step is one sweep over the parts: part t's forces, then, where the schedule
-// allows (ForcePart::moves_after_forces), t's kick and drift to the next step
-// while its grains are still in cache; the remaining parts move after the
-// sweep. Each part goes through the same operations in the same order as in
-// "drift all, then forces of all", on the same data: the same bits.
+// On one thread a step is one sweep over the parts: part t's forces, then,
+// where the schedule allows (ForcePart::moves_after_forces), t's kick and drift
+// to the next step while its grains are still in cache; the remaining parts
+// move after the sweep. Each part goes through the same operations in the same
+// order as in "drift all, then forces of all", on the same data: the same bits.
+// At 2 x 250,000 grains this is 30 % faster than two passes over memory. On
+// several threads a step is two phases, drift all, then forces of all (the
+// sweep was tried there: a thread whose parts another thread reads must move
+// them after that one is done, and waiting or sharing that work made 2 x 7200
+// and 2 x 57,000 grains 15-30 % slower on two threads).
 void Simulation::run(std::uint64_t steps) {
   if (steps == 0) return;
   if (settings_.threads > 1 && schedule_.parts() > 1) {
@@ -99,11 +104,11 @@ void Simulation::run(std::uint64_t steps) {
     std::size_t contacts = 0;
     for (int t = 0; t < parts; ++t) {
       contacts += part_forces(t);
-      if (!last && schedule_.part(t).moves_after_forces(t, 0)) moved = kick_and_drift<true>(t) || moved;
+      if (!last && schedule_.part(t).moves_after_forces(t)) moved = kick_and_drift<true>(t) || moved;
     }
     if (!last)
       for (int t = 0; t < parts; ++t)
-        if (!schedule_.part(t).moves_after_forces(t, 0)) moved = kick_and_drift<true>(t) || moved;
+        if (!schedule_.part(t).moves_after_forces(t)) moved = kick_and_drift<true>(t) || moved;
     contacts_ = contacts;
   }
   for (int t = 0; t < parts; ++t) kick(t);
@@ -113,10 +118,7 @@ void Simulation::run(std::uint64_t steps) {
 void Simulation::run_threaded(std::uint64_t steps) {
   // The part count depends on the grain count only, which a run does not change.
   const int parts = schedule_.parts();
-  // Whether a part's grains moved more than skin/2, from the drift before step s's
-  // forces: moved[s % 2][t]. Two sets, because a fast thread's next sweep writes
-  // its flags while a slower one may still be reading the previous step's.
-  std::vector<unsigned char> moved[2] = {std::vector<unsigned char>(parts, 0), std::vector<unsigned char>(parts, 0)};
+  std::vector<unsigned char> moved(parts, 0);
   std::vector<std::size_t> contacts(parts, 0);
   std::exception_ptr error;
 #pragma omp parallel num_threads(settings_.threads)
@@ -132,11 +134,11 @@ void Simulation::run_threaded(std::uint64_t steps) {
       for (int t = thread_parts_[me]; t < thread_parts_[me + 1]; ++t) work(t);
       busy += omp_get_wtime() - start;
     };
-    my_parts([&](int t) { moved[0][t] = kick_and_drift<false>(t); });
-#pragma omp barrier
     for (std::uint64_t s = 0; s < steps; ++s) {
+      my_parts([&](int t) { moved[t] = s == 0 ? kick_and_drift<false>(t) : kick_and_drift<true>(t); });
+#pragma omp barrier
       bool any_moved = false;
-      for (int t = 0; t < parts; ++t) any_moved = any_moved || moved[s % 2][t];
+      for (int t = 0; t < parts; ++t) any_moved = any_moved || moved[t];
       if (any_moved) {
 #pragma omp single
         {
@@ -149,23 +151,8 @@ void Simulation::run_threaded(std::uint64_t steps) {
         }  // implicit barrier: every thread sees the new schedule and `error`
       }
       if (error) break;
-      const bool last = s + 1 == steps;
-      // This thread's sweep starts at its first part: a part read by another
-      // thread's parts waits for the barrier.
-      const int first = thread_parts_[me];
-      const auto moves_now = [&](int t) { return schedule_.part(t).moves_after_forces(t, first); };
-      std::vector<unsigned char>& moves = moved[(s + 1) % 2];
-      my_parts([&](int t) {
-        contacts[t] = part_forces(t);
-        if (!last && moves_now(t)) moves[t] = kick_and_drift<true>(t);
-      });
-      // Every force is complete, and no position will be read again in this step.
-#pragma omp barrier
-      if (last) break;
-      my_parts([&](int t) {
-        if (!moves_now(t)) moves[t] = kick_and_drift<true>(t);
-      });
-      // Every grain has moved before the next step's forces, or a rebuild, read positions.
+      my_parts([&](int t) { contacts[t] = part_forces(t); });
+      // The forces are complete before any grain moves again or a cross share is read.
 #pragma omp barrier
       if ((s + 1) % kBalanceInterval == 0) {
         thread_busy_[me] = busy;

@@ -128,11 +128,11 @@ TEST(Invariance, ThreadCountChangesNothing) {
   EXPECT_EQ(one.contact_count(), three.contact_count());
 }
 
-// A run sweeps the parts, moving each right after its forces where no other
-// part still reads it (force_schedule.hpp); single steps (run(1)) move no grain
-// before every force is done. Both must give the same bits, for a clump inside
-// the box and for one straddling its corner (periodic pairs read both ways),
-// on one thread and on two.
+// A one-thread run sweeps the parts, moving each right after its forces where
+// no later part still reads it (force_schedule.hpp); single steps (run(1)), and
+// runs on several threads, move no grain before every force is done. All must
+// give the same bits, for a clump inside the box and for one straddling its
+// corner (periodic pairs read both ways).
 TEST(Invariance, SweepingThePartsEqualsSingleSteps) {
   const int steps = 200;
   for (const Vec3 centre : {kCentre, Vec3{0, 0, 0}}) {

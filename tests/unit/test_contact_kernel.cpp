@@ -183,15 +183,12 @@ TEST(ForceSchedule, EveryPairOnceAndGrainsTiled) {
         EXPECT_TRUE(owned(part.own_i.i[k]) && !owned(part.own_i.j[k]));
         once.insert({part.own_i.i[k], part.own_i.j[k]});
         slot_grain[slots++] = part.own_i.j[k];
-        // This part reads j's grain: the part owning j may not move before this one is done.
-        const ForcePart& of_j = s.part(s.owner_of(part.own_i.j[k]));
-        EXPECT_LE(of_j.lowest_reader, t);
-        EXPECT_GE(of_j.highest_reader, t);
-        EXPECT_FALSE(of_j.moves_after_forces(s.owner_of(part.own_i.j[k]), t + 1));
+        // This (earlier) part reads j's grain, before the sweep reaches the part owning j.
+        EXPECT_LT(t, s.owner_of(part.own_i.j[k]));
       }
-      // Readers are earlier parts only (no periodic pairs here): a sweep from part 0 moves every part.
+      // Readers are earlier parts only (no periodic pairs here): a sweep moves every part right away.
       EXPECT_EQ(part.highest_reader, t);
-      EXPECT_TRUE(part.moves_after_forces(t, 0));
+      EXPECT_TRUE(part.moves_after_forces(t));
       for (std::size_t k = 0; k < part.incoming_grain.size(); ++k) {
         EXPECT_TRUE(owned(part.incoming_grain[k]));
         ++slot_taken.at(part.incoming_slot[k]);
@@ -243,8 +240,8 @@ TEST(ForceSchedule, PairsAcrossTheBoxFacesKeepTheirImageShift) {
   for (const PeriodicPair& q : s.part(0).periodic) across = across || !q.write_j;
   ASSERT_TRUE(across);
   EXPECT_EQ(s.part(0).highest_reader, 1);
-  EXPECT_FALSE(s.part(0).moves_after_forces(0, 0));
-  EXPECT_EQ(s.part(1).lowest_reader, 0);
+  EXPECT_FALSE(s.part(0).moves_after_forces(0));
+  EXPECT_TRUE(s.part(1).moves_after_forces(1));
 }
 
 }  // namespace
