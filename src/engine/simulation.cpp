@@ -210,6 +210,40 @@ bool Simulation::kick_and_drift(int t) {
   const std::vector<Vec3>& reference = neighbors_.reference_positions();
   // The Verlet list's own rebuild criterion, checked here while the grains move.
   const double limit2 = neighbors_.rebuild_distance2();
+  if (uniform_ && part.first_grain < part.last_grain) {
+    // Like grains: one kick factor for all, so the update is the same for each
+    // coordinate and runs over the part's x, y, z as one array (vectorized).
+    const double kick_v = half_dt * p.inv_mass[part.first_grain], kick_w = half_dt * p.inv_inertia[part.first_grain];
+    const std::size_t begin = 3 * part.first_grain, end = 3 * part.last_grain;
+    double* __restrict x = &p.position.data()->x;
+    double* __restrict v = &p.velocity.data()->x;
+    double* __restrict w = &p.spin.data()->x;
+    const double* __restrict f = &p.force.data()->x;
+    const double* __restrict tau = &p.torque.data()->x;
+    const double* __restrict x0 = &reference.data()->x;
+    double largest = 0.0;  // the largest squared displacement along one axis since the build
+#pragma omp simd reduction(max : largest)
+    for (std::size_t k = begin; k < end; ++k) {
+      double vk = v[k], wk = w[k];
+      if constexpr (FinishPrevious) {
+        vk += kick_v * f[k];
+        wk += kick_w * tau[k];
+      }
+      vk += kick_v * f[k];
+      wk += kick_w * tau[k];
+      v[k] = vk;
+      w[k] = wk;
+      x[k] += dt * vk;
+      const double d = x[k] - x0[k];
+      largest = std::max(largest, d * d);
+    }
+    // |d|^2 <= 3 max_axis d^2: below the limit (with a margin far above round-off)
+    // no grain has moved too far; otherwise the exact test decides, as below.
+    if (3.0 * largest <= limit2 * (1.0 - 1e-9)) return false;
+    bool moved = false;
+    for (std::size_t i = part.first_grain; i < part.last_grain; ++i) moved |= norm2(p.position[i] - reference[i]) > limit2;
+    return moved;
+  }
   bool moved = false;
   for (std::size_t i = part.first_grain; i < part.last_grain; ++i) {
     const double kick_v = half_dt * p.inv_mass[i], kick_w = half_dt * p.inv_inertia[i];
