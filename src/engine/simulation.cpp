@@ -82,7 +82,7 @@ void Simulation::step() { run(1); }
 // to the next step while its grains are still in cache; the remaining parts
 // move after the sweep. Each part goes through the same operations in the same
 // order as in "drift all, then forces of all", on the same data: the same bits.
-// At 2 x 250,000 grains this is 30 % faster than two passes over memory. On
+// At 2 x 250,000 grains this is 15-30 % faster than two passes over memory. On
 // several threads a step is two phases, drift all, then forces of all (the
 // sweep was tried there: a thread whose parts another thread reads must move
 // them after that one is done, and waiting or sharing that work made 2 x 7200
@@ -268,6 +268,28 @@ void Simulation::kick(int t) {
   const ForcePart& part = schedule_.part(t);
   Particles& p = particles_;
   const double half_dt = 0.5 * settings_.time_step;
+  if (uniform_ && part.first_grain < part.last_grain) {
+    // The flat form of kick_and_drift's like-grain loop, with the same
+    // expression per coordinate: a compiler that fuses a * b + c into one FMA
+    // in one expression but not across the Vec3 operators (clang's default)
+    // must treat both alike, or a run and single steps would differ in the
+    // last bit (Invariance.SweepingThePartsEqualsSingleSteps).
+    const double kick_v = half_dt * p.inv_mass[part.first_grain], kick_w = half_dt * p.inv_inertia[part.first_grain];
+    const std::size_t begin = 3 * part.first_grain, end = 3 * part.last_grain;
+    double* __restrict v = &p.velocity.data()->x;
+    double* __restrict w = &p.spin.data()->x;
+    const double* __restrict f = &p.force.data()->x;
+    const double* __restrict tau = &p.torque.data()->x;
+#pragma omp simd
+    for (std::size_t k = begin; k < end; ++k) {
+      double vk = v[k], wk = w[k];
+      vk += kick_v * f[k];
+      wk += kick_w * tau[k];
+      v[k] = vk;
+      w[k] = wk;
+    }
+    return;
+  }
   for (std::size_t i = part.first_grain; i < part.last_grain; ++i) {
     p.velocity[i] += (half_dt * p.inv_mass[i]) * p.force[i];
     p.spin[i] += (half_dt * p.inv_inertia[i]) * p.torque[i];
