@@ -204,6 +204,16 @@ void Simulation::complete_forces(int t) {
 template <bool FinishPrevious>
 bool Simulation::kick_and_drift(int t) {
   if constexpr (FinishPrevious) complete_forces(t);
+  return advance<FinishPrevious ? 2 : 1, true>(t);
+}
+
+void Simulation::kick(int t) {
+  complete_forces(t);
+  advance<1, false>(t);
+}
+
+template <int Kicks, bool Drift>
+bool Simulation::advance(int t) {
   const ForcePart& part = schedule_.part(t);
   Particles& p = particles_;
   const double dt = settings_.time_step, half_dt = 0.5 * dt;
@@ -213,6 +223,9 @@ bool Simulation::kick_and_drift(int t) {
   if (uniform_ && part.first_grain < part.last_grain) {
     // Like grains: one kick factor for all, so the update is the same for each
     // coordinate and runs over the part's x, y, z as one array (vectorized).
+    // Both kicks are the same expression, one per statement: a compiler that
+    // fuses a * b + c into one FMA within an expression only (clang's default)
+    // rounds each kick alike whether it runs here twice or in two calls.
     const double kick_v = half_dt * p.inv_mass[part.first_grain], kick_w = half_dt * p.inv_inertia[part.first_grain];
     const std::size_t begin = 3 * part.first_grain, end = 3 * part.last_grain;
     double* __restrict x = &p.position.data()->x;
@@ -225,21 +238,21 @@ bool Simulation::kick_and_drift(int t) {
 #pragma omp simd reduction(max : largest)
     for (std::size_t k = begin; k < end; ++k) {
       double vk = v[k], wk = w[k];
-      if constexpr (FinishPrevious) {
+      for (int kick = 0; kick < Kicks; ++kick) {
         vk += kick_v * f[k];
         wk += kick_w * tau[k];
       }
-      vk += kick_v * f[k];
-      wk += kick_w * tau[k];
       v[k] = vk;
       w[k] = wk;
-      x[k] += dt * vk;
-      const double d = x[k] - x0[k];
-      largest = std::max(largest, d * d);
+      if constexpr (Drift) {
+        x[k] += dt * vk;
+        const double d = x[k] - x0[k];
+        largest = std::max(largest, d * d);
+      }
     }
     // |d|^2 <= 3 max_axis d^2: below the limit (with a margin far above round-off)
     // no grain has moved too far; otherwise the exact test decides, as below.
-    if (3.0 * largest <= limit2 * (1.0 - 1e-9)) return false;
+    if (!Drift || 3.0 * largest <= limit2 * (1.0 - 1e-9)) return false;
     bool moved = false;
     for (std::size_t i = part.first_grain; i < part.last_grain; ++i) moved |= norm2(p.position[i] - reference[i]) > limit2;
     return moved;
@@ -249,51 +262,18 @@ bool Simulation::kick_and_drift(int t) {
     const double kick_v = half_dt * p.inv_mass[i], kick_w = half_dt * p.inv_inertia[i];
     const Vec3 f = p.force[i], tau = p.torque[i];
     Vec3 v = p.velocity[i], w = p.spin[i];
-    if constexpr (FinishPrevious) {
+    for (int kick = 0; kick < Kicks; ++kick) {
       v += kick_v * f;
       w += kick_w * tau;
     }
-    v += kick_v * f;
-    w += kick_w * tau;
     p.velocity[i] = v;
     p.spin[i] = w;
-    p.position[i] += dt * v;
-    moved |= norm2(p.position[i] - reference[i]) > limit2;
+    if constexpr (Drift) {
+      p.position[i] += dt * v;
+      moved |= norm2(p.position[i] - reference[i]) > limit2;
+    }
   }
   return moved;
-}
-
-void Simulation::kick(int t) {
-  complete_forces(t);
-  const ForcePart& part = schedule_.part(t);
-  Particles& p = particles_;
-  const double half_dt = 0.5 * settings_.time_step;
-  if (uniform_ && part.first_grain < part.last_grain) {
-    // The flat form of kick_and_drift's like-grain loop, with the same
-    // expression per coordinate: a compiler that fuses a * b + c into one FMA
-    // in one expression but not across the Vec3 operators (clang's default)
-    // must treat both alike, or a run and single steps would differ in the
-    // last bit (Invariance.SweepingThePartsEqualsSingleSteps).
-    const double kick_v = half_dt * p.inv_mass[part.first_grain], kick_w = half_dt * p.inv_inertia[part.first_grain];
-    const std::size_t begin = 3 * part.first_grain, end = 3 * part.last_grain;
-    double* __restrict v = &p.velocity.data()->x;
-    double* __restrict w = &p.spin.data()->x;
-    const double* __restrict f = &p.force.data()->x;
-    const double* __restrict tau = &p.torque.data()->x;
-#pragma omp simd
-    for (std::size_t k = begin; k < end; ++k) {
-      double vk = v[k], wk = w[k];
-      vk += kick_v * f[k];
-      wk += kick_w * tau[k];
-      v[k] = vk;
-      w[k] = wk;
-    }
-    return;
-  }
-  for (std::size_t i = part.first_grain; i < part.last_grain; ++i) {
-    p.velocity[i] += (half_dt * p.inv_mass[i]) * p.force[i];
-    p.spin[i] += (half_dt * p.inv_inertia[i]) * p.torque[i];
-  }
 }
 
 std::size_t Simulation::part_forces(int t) {

@@ -99,6 +99,12 @@ class Simulation {
   bool kick_and_drift(int part);
   std::size_t part_forces(int part);
   void kick(int part);
+  // The arithmetic both use, so that a kick there and one here give the same
+  // bits: Kicks half kicks (v += dt/2 F/m, w += dt/2 tau/I, one after the
+  // other), then with Drift x += dt v and the displacement check (the return
+  // value; false without Drift).
+  template <int Kicks, bool Drift>
+  bool advance(int part);
   // Steps with the threads taking parts one at a time; they meet twice per step
   // (after the drift: forces need every position; after the forces: before
   // positions change and cross shares are read).
