@@ -1,6 +1,7 @@
 #include "engine/spatial_order.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <utility>
 
@@ -39,10 +40,27 @@ std::vector<std::uint32_t> spatial_order(const std::vector<Vec3>& positions, con
   const auto cell = [&](double x) {
     return static_cast<std::uint32_t>(std::min(box.fold(x) * scale, per_side - 1.0));
   };
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(positions.size());
+  std::vector<std::array<std::uint32_t, 3>> cells(positions.size());
+  std::array<std::uint32_t, 3> low{~0u, ~0u, ~0u}, high{0, 0, 0};
   for (std::size_t i = 0; i < positions.size(); ++i) {
     const Vec3& x = positions[i];
-    keyed[i] = {morton_key(cell(x.x), cell(x.y), cell(x.z)), static_cast<std::uint32_t>(i)};
+    cells[i] = {cell(x.x), cell(x.y), cell(x.z)};
+    for (int a = 0; a < 3; ++a) {
+      low[a] = std::min(low[a], cells[i][a]);
+      high[a] = std::max(high[a], cells[i][a]);
+    }
+  }
+  // The axis along which the grains spread widest takes the key's most
+  // significant bit of each level, the narrowest the least: the curve's first
+  // split (and so the threads' split at the middle of the grains) then cuts
+  // across the widest extent, through the smallest cross-section (two clusters
+  // side by side: between them).
+  std::array<int, 3> axes{0, 1, 2};  // least significant first
+  std::stable_sort(axes.begin(), axes.end(), [&](int a, int b) { return high[a] - low[a] < high[b] - low[b]; });
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(positions.size());
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    const auto& c = cells[i];
+    keyed[i] = {morton_key(c[axes[0]], c[axes[1]], c[axes[2]]), static_cast<std::uint32_t>(i)};
   }
   std::sort(keyed.begin(), keyed.end());
   std::vector<std::uint32_t> order(positions.size());

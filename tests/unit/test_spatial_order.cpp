@@ -69,5 +69,30 @@ TEST(SpatialOrder, IsAPermutationThatGroupsNeighbours) {
   }
 }
 
+// Two clumps side by side along one axis, centred on the box centre in the
+// other two (as the collision set-up places them), where every level of the
+// curve has a boundary. The curve's first split must run between the clumps
+// whichever axis they lie along: the first half of the order is one clump.
+// With a fixed axis order (z most significant), the split cuts both clumps
+// through their middles for clumps along x or y, and threads sharing the grains
+// at the middle of the order then share hundreds of pairs.
+TEST(SpatialOrder, FirstSplitRunsAcrossTheWidestExtent) {
+  const Material m = silica();
+  const double side = 1e-4, c = side / 2, offset = 12 * m.grain_radius;
+  for (int axis = 0; axis < 3; ++axis) {
+    Vec3 shift{};
+    (axis == 0 ? shift.x : axis == 1 ? shift.y : shift.z) = offset;
+    Particles p = test::random_clump(m, 512, Vec3{c, c, c} - shift, 1.0, 1e5, 3);
+    const Particles right = test::random_clump(m, 512, Vec3{c, c, c} + shift, 1.0, 1e5, 5);
+    for (std::size_t k = 0; k < right.size(); ++k)
+      p.add(right.position[k], right.velocity[k], right.radius[k], m.density, 1, right.spin[k]);
+    const std::vector<std::uint32_t> order = spatial_order(p.position, Box{side}, 1.72e-6);
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      SCOPED_TRACE(::testing::Message() << "axis " << axis << ", place " << k);
+      ASSERT_EQ(p.origin[order[k]], k < 512 ? 0 : 1);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace dustsim
