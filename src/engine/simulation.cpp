@@ -59,13 +59,18 @@ void Simulation::rebuild() {
 void Simulation::reschedule() {
   schedule_.build(neighbors_, neighbors_.reference_positions(), box_);
   cross_.assign(schedule_.cross_slots(), CrossShare{});
+  std::size_t largest_part = 0;
+  for (int t = 0; t < schedule_.parts(); ++t)
+    largest_part = std::max(largest_part, schedule_.part(t).last_grain - schedule_.part(t).first_grain);
+  scratch_force_.assign(largest_part, Vec3{});
+  scratch_torque_.assign(largest_part, Vec3{});
   uniform_ = UniformPair::detect(particles_);
 }
 
 void Simulation::compute_forces() {
   std::size_t contacts = 0;
-  for (int t = 0; t < schedule_.parts(); ++t) contacts += part_forces(t);
-  for (int t = 0; t < schedule_.parts(); ++t) complete_forces(t);
+  for (int t = 0; t < schedule_.parts(); ++t) contacts += part_forces(t, stored_forces(t));
+  for (int t = 0; t < schedule_.parts(); ++t) complete_forces(t, stored_forces(t));
   contacts_ = contacts;
 }
 
@@ -96,22 +101,28 @@ void Simulation::run(std::uint64_t steps) {
   // One thread: the same parts, in order: the same bits as any thread count.
   const int parts = schedule_.parts();
   bool moved = false;
-  for (int t = 0; t < parts; ++t) moved = kick_and_drift<false>(t) || moved;
+  for (int t = 0; t < parts; ++t) moved = kick_and_drift<false>(t, stored_forces(t)) || moved;
   for (std::uint64_t s = 0; s < steps; ++s) {
     if (moved) rebuild();
     moved = false;
     const bool last = s + 1 == steps;  // its second half kick waits for the end of the run
     std::size_t contacts = 0;
     for (int t = 0; t < parts; ++t) {
-      contacts += part_forces(t);
-      if (!last && schedule_.part(t).moves_after_forces(t)) moved = kick_and_drift<true>(t) || moved;
+      if (!last && schedule_.part(t).moves_after_forces(t)) {
+        // Forces used right away need no storing: the scratch stays in cache.
+        const PartForces scratch{scratch_force_.data(), scratch_torque_.data()};
+        contacts += part_forces(t, scratch);
+        moved = kick_and_drift<true>(t, scratch) || moved;
+      } else {
+        contacts += part_forces(t, stored_forces(t));
+      }
     }
     if (!last)
       for (int t = 0; t < parts; ++t)
-        if (!schedule_.part(t).moves_after_forces(t)) moved = kick_and_drift<true>(t) || moved;
+        if (!schedule_.part(t).moves_after_forces(t)) moved = kick_and_drift<true>(t, stored_forces(t)) || moved;
     contacts_ = contacts;
   }
-  for (int t = 0; t < parts; ++t) kick(t);
+  for (int t = 0; t < parts; ++t) kick(t, stored_forces(t));
   steps_ += steps;
 }
 
@@ -135,7 +146,9 @@ void Simulation::run_threaded(std::uint64_t steps) {
       busy += omp_get_wtime() - start;
     };
     for (std::uint64_t s = 0; s < steps; ++s) {
-      my_parts([&](int t) { moved[t] = s == 0 ? kick_and_drift<false>(t) : kick_and_drift<true>(t); });
+      my_parts([&](int t) {
+        moved[t] = s == 0 ? kick_and_drift<false>(t, stored_forces(t)) : kick_and_drift<true>(t, stored_forces(t));
+      });
 #pragma omp barrier
       bool any_moved = false;
       for (int t = 0; t < parts; ++t) any_moved = any_moved || moved[t];
@@ -151,7 +164,7 @@ void Simulation::run_threaded(std::uint64_t steps) {
         }  // implicit barrier: every thread sees the new schedule and `error`
       }
       if (error) break;
-      my_parts([&](int t) { contacts[t] = part_forces(t); });
+      my_parts([&](int t) { contacts[t] = part_forces(t, stored_forces(t)); });
       // The forces are complete before any grain moves again or a cross share is read.
 #pragma omp barrier
       if ((s + 1) % kBalanceInterval == 0) {
@@ -162,7 +175,7 @@ void Simulation::run_threaded(std::uint64_t steps) {
         balance_threads();
       }
     }
-    if (!error) my_parts([&](int t) { kick(t); });
+    if (!error) my_parts([&](int t) { kick(t, stored_forces(t)); });
   }
   if (error) std::rethrow_exception(error);
   steps_ += steps;
@@ -191,29 +204,34 @@ void Simulation::balance_threads() {
   }
 }
 
-void Simulation::complete_forces(int t) {
+Simulation::PartForces Simulation::stored_forces(int t) {
+  const std::size_t first = schedule_.part(t).first_grain;
+  return {particles_.force.data() + first, particles_.torque.data() + first};
+}
+
+void Simulation::complete_forces(int t, PartForces out) {
   const ForcePart& part = schedule_.part(t);
-  Particles& p = particles_;
   for (std::size_t k = 0; k < part.incoming_grain.size(); ++k) {
     const CrossShare& share = cross_[part.incoming_slot[k]];
-    p.force[part.incoming_grain[k]] += share.force;
-    p.torque[part.incoming_grain[k]] += share.torque;
+    const std::size_t g = part.incoming_grain[k] - part.first_grain;
+    out.force[g] += share.force;
+    out.torque[g] += share.torque;
   }
 }
 
 template <bool FinishPrevious>
-bool Simulation::kick_and_drift(int t) {
-  if constexpr (FinishPrevious) complete_forces(t);
-  return advance<FinishPrevious ? 2 : 1, true>(t);
+bool Simulation::kick_and_drift(int t, PartForces forces) {
+  if constexpr (FinishPrevious) complete_forces(t, forces);
+  return advance<FinishPrevious ? 2 : 1, true>(t, forces);
 }
 
-void Simulation::kick(int t) {
-  complete_forces(t);
-  advance<1, false>(t);
+void Simulation::kick(int t, PartForces forces) {
+  complete_forces(t, forces);
+  advance<1, false>(t, forces);
 }
 
 template <int Kicks, bool Drift>
-bool Simulation::advance(int t) {
+bool Simulation::advance(int t, PartForces forces) {
   const ForcePart& part = schedule_.part(t);
   Particles& p = particles_;
   const double dt = settings_.time_step, half_dt = 0.5 * dt;
@@ -226,17 +244,18 @@ bool Simulation::advance(int t) {
     // Both kicks are the same expression, one per statement: a compiler that
     // fuses a * b + c into one FMA within an expression only (clang's default)
     // rounds each kick alike whether it runs here twice or in two calls.
-    const double kick_v = half_dt * p.inv_mass[part.first_grain], kick_w = half_dt * p.inv_inertia[part.first_grain];
-    const std::size_t begin = 3 * part.first_grain, end = 3 * part.last_grain;
-    double* __restrict x = &p.position.data()->x;
-    double* __restrict v = &p.velocity.data()->x;
-    double* __restrict w = &p.spin.data()->x;
-    const double* __restrict f = &p.force.data()->x;
-    const double* __restrict tau = &p.torque.data()->x;
-    const double* __restrict x0 = &reference.data()->x;
+    const std::size_t first = part.first_grain;
+    const double kick_v = half_dt * p.inv_mass[first], kick_w = half_dt * p.inv_inertia[first];
+    const std::size_t end = 3 * (part.last_grain - first);
+    double* __restrict x = &p.position[first].x;
+    double* __restrict v = &p.velocity[first].x;
+    double* __restrict w = &p.spin[first].x;
+    const double* __restrict f = &forces.force->x;
+    const double* __restrict tau = &forces.torque->x;
+    const double* __restrict x0 = &reference[first].x;
     double largest = 0.0;  // the largest squared displacement along one axis since the build
 #pragma omp simd reduction(max : largest)
-    for (std::size_t k = begin; k < end; ++k) {
+    for (std::size_t k = 0; k < end; ++k) {
       double vk = v[k], wk = w[k];
       for (int kick = 0; kick < Kicks; ++kick) {
         vk += kick_v * f[k];
@@ -260,7 +279,7 @@ bool Simulation::advance(int t) {
   bool moved = false;
   for (std::size_t i = part.first_grain; i < part.last_grain; ++i) {
     const double kick_v = half_dt * p.inv_mass[i], kick_w = half_dt * p.inv_inertia[i];
-    const Vec3 f = p.force[i], tau = p.torque[i];
+    const Vec3 f = forces.force[i - part.first_grain], tau = forces.torque[i - part.first_grain];
     Vec3 v = p.velocity[i], w = p.spin[i];
     for (int kick = 0; kick < Kicks; ++kick) {
       v += kick_v * f;
@@ -276,13 +295,15 @@ bool Simulation::advance(int t) {
   return moved;
 }
 
-std::size_t Simulation::part_forces(int t) {
+std::size_t Simulation::part_forces(int t, PartForces out) {
   const ForcePart& part = schedule_.part(t);
-  Particles& p = particles_;
-  std::fill(p.force.begin() + part.first_grain, p.force.begin() + part.last_grain, Vec3{});
-  std::fill(p.torque.begin() + part.first_grain, p.torque.begin() + part.last_grain, Vec3{});
-  Vec3* force = p.force.data();
-  Vec3* torque = p.torque.data();
+  const Particles& p = particles_;
+  const std::size_t first = part.first_grain, count = part.last_grain - first;
+  std::fill(out.force, out.force + count, Vec3{});
+  std::fill(out.torque, out.torque + count, Vec3{});
+  // Grain g of the part is entry g - first of `out`.
+  Vec3* __restrict force = out.force;
+  Vec3* __restrict torque = out.torque;
   CrossShare* cross = cross_.data() + part.first_cross;
   std::fill(cross, cross + part.own_i.size(), CrossShare{});  // pairs apart leave nothing
   const GrainArrays grains = GrainArrays::of(p);
@@ -302,15 +323,15 @@ std::size_t Simulation::part_forces(int t) {
   };
   each_contact(part.both, [&](int k) {
     const Vec3 f{b.fx[k], b.fy[k], b.fz[k]};
-    force[in.i[k]] += f;
-    force[in.j[k]] -= f;
-    torque[in.i[k]] += Vec3{b.tix[k], b.tiy[k], b.tiz[k]};
-    torque[in.j[k]] += Vec3{b.tjx[k], b.tjy[k], b.tjz[k]};
+    force[in.i[k] - first] += f;
+    force[in.j[k] - first] -= f;
+    torque[in.i[k] - first] += Vec3{b.tix[k], b.tiy[k], b.tiz[k]};
+    torque[in.j[k] - first] += Vec3{b.tjx[k], b.tjy[k], b.tjz[k]};
   });
   each_contact(part.own_i, [&](int k) {
     const Vec3 f{b.fx[k], b.fy[k], b.fz[k]};
-    force[in.i[k]] += f;
-    torque[in.i[k]] += Vec3{b.tix[k], b.tiy[k], b.tiz[k]};
+    force[in.i[k] - first] += f;
+    torque[in.i[k] - first] += Vec3{b.tix[k], b.tiy[k], b.tiz[k]};
     cross[in.pair[k]] = {-f, Vec3{b.tjx[k], b.tjy[k], b.tjz[k]}};
   });
 
@@ -325,12 +346,12 @@ std::size_t Simulation::part_forces(int t) {
                                                     p.velocity[q.j], p.spin[q.i], p.spin[q.j]);
     const ContactForces f = model_.evaluate(g, pair_inertia(p, q.i, q.j));
     if (q.write_i) {
-      force[q.i] += f.force_i;
-      torque[q.i] += f.torque_i;
+      force[q.i - first] += f.force_i;
+      torque[q.i - first] += f.torque_i;
     }
     if (q.write_j) {
-      force[q.j] -= f.force_i;
-      torque[q.j] += f.torque_j;
+      force[q.j - first] -= f.force_i;
+      torque[q.j - first] += f.torque_j;
     }
   }
   return contacts;

@@ -83,9 +83,18 @@ class Simulation {
   void reschedule();
   // Forces and torques of every grain, part by part (set-up and refresh).
   void compute_forces();
+  // Where a part's forces and torques go: entry g - first_grain for grain g.
+  // Either the part's slice of Particles::force and torque (stored_forces) or,
+  // on one thread for forces used right after they are computed, a scratch
+  // pair of arrays that stays in cache (no store to and reload from memory).
+  struct PartForces {
+    Vec3* force;
+    Vec3* torque;
+  };
+  PartForces stored_forces(int part);
   // Adds the shares of the cross pairs (schedule) to the part's grains: after
   // every part_forces, their forces are then complete.
-  void complete_forces(int part);
+  void complete_forces(int part, PartForces forces);
   // The phases of a step for the grains of one part of the schedule:
   //   kick_and_drift: v += dt/2 F/m, w += dt/2 tau/I, x += dt v; true if a grain
   //                   has moved more than skin/2 since the last build; with
@@ -96,15 +105,15 @@ class Simulation {
   //                   contacts it evaluated (each contact is evaluated once);
   //   kick:           complete_forces, then v += dt/2 F/m, w += dt/2 tau/I.
   template <bool FinishPrevious>
-  bool kick_and_drift(int part);
-  std::size_t part_forces(int part);
-  void kick(int part);
+  bool kick_and_drift(int part, PartForces forces);
+  std::size_t part_forces(int part, PartForces out);
+  void kick(int part, PartForces forces);
   // The arithmetic both use, so that a kick there and one here give the same
   // bits: Kicks half kicks (v += dt/2 F/m, w += dt/2 tau/I, one after the
   // other), then with Drift x += dt v and the displacement check (the return
   // value; false without Drift).
   template <int Kicks, bool Drift>
-  bool advance(int part);
+  bool advance(int part, PartForces forces);
   // Steps with the threads taking parts one at a time; they meet twice per step
   // (after the drift: forces need every position; after the forces: before
   // positions change and cross shares are read).
@@ -126,6 +135,7 @@ class Simulation {
   // pairs' shares for their second grains.
   ForceSchedule schedule_;
   std::vector<CrossShare> cross_;
+  std::vector<Vec3> scratch_force_, scratch_torque_;  // one part's worth (PartForces)
   std::vector<int> thread_parts_;
   std::vector<double> thread_busy_;
   KernelConstants constants_;
