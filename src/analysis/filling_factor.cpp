@@ -25,7 +25,6 @@ void for_each_close_pair(const std::vector<Vec3>& sel, const Box& box, double re
   cells.build(sel, box, reach);
   const int nc = cells.cells_per_side();
   const double reach2 = reach * reach;
-  const auto& sorted = cells.sorted_indices();
   for (std::uint32_t k = 0; k < sel.size(); ++k) {
     auto visit = [&](std::uint32_t l) {
       if (l <= k) return;
@@ -36,14 +35,7 @@ void for_each_close_pair(const std::vector<Vec3>& sel, const Box& box, double re
       for (std::uint32_t l = k + 1; l < sel.size(); ++l) visit(l);
       continue;
     }
-    int cx, cy, cz;
-    cells.cell_of(sel[k], cx, cy, cz);
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          const auto r = cells.find((cx + dx + nc) % nc, (cy + dy + nc) % nc, (cz + dz + nc) % nc);
-          for (auto s = r.begin; s < r.end; ++s) visit(sorted[s]);
-        }
+    cells.for_each_near(sel[k], visit);
   }
 }
 

@@ -45,15 +45,7 @@ void VerletList::add_pairs_of(std::size_t i, const std::vector<Vec3>& positions,
     // test every grain (only small boxes get here).
     for (std::uint32_t j = static_cast<std::uint32_t>(i) + 1; j < positions.size(); ++j) consider(j);
   } else {
-    int cx, cy, cz;
-    cells_.cell_of(xi, cx, cy, cz);
-    const auto& sorted = cells_.sorted_indices();
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          const auto r = cells_.find((cx + dx + nc) % nc, (cy + dy + nc) % nc, (cz + dz + nc) % nc);
-          for (std::uint32_t s = r.begin; s < r.end; ++s) consider(sorted[s]);
-        }
+    cells_.for_each_near(xi, consider);
   }
   // Ascending j within each row: memory order for the force loop.
   std::sort(neighbors_.begin() + static_cast<std::ptrdiff_t>(first), neighbors_.end());

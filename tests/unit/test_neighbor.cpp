@@ -1,6 +1,8 @@
 // Neighbour search against brute force, in a sparse periodic box and across its edges.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cstdlib>
 #include <random>
 #include <set>
 #include <utility>
@@ -61,6 +63,20 @@ TEST(VerletList, MatchesBruteForceInSparsePeriodicBox) {
   }
 }
 
+// A small box: the grains' bounding box spans it, yet holds few cells: the
+// dense cell table, with blobs straddling the faces and the corner.
+TEST(VerletList, MatchesBruteForceInSmallPeriodicBoxWithDenseCells) {
+  const Box box{3e-5};
+  for (bool poly : {false, true}) {
+    const Particles p = blobs(box, 4, poly);
+    VerletList list(0.2e-6);
+    list.build(p, box);
+    const PairSet expected = brute_force(p, box, 0.2e-6);
+    EXPECT_GT(expected.size(), 500u);
+    EXPECT_EQ(listed(list, p.size()), expected);
+  }
+}
+
 TEST(VerletList, SmallBoxFallsBackToAllPairs) {
   const Box box{4e-6};  // fewer than three cells per side
   Particles p;
@@ -101,6 +117,47 @@ TEST(CellTable, MemoryScalesWithGrainsNotBox) {
     bool found = false;
     for (auto s = r.begin; s < r.end; ++s) found |= cells.sorted_indices()[s] == i;
     EXPECT_TRUE(found) << i;
+  }
+}
+
+// for_each_near visits exactly the grains whose cell is within one cell of the
+// position's along every axis (folded across the faces), with both layouts of
+// the table: dense over the bounding box (one clump; blobs in a small box,
+// straddling its faces) and hashed (blobs spread over the reference box).
+TEST(CellTable, VisitsTheGrainsOfThe27NeighbourCellsInBothLayouts) {
+  struct Case {
+    Box box;
+    Particles grains;
+    bool dense;
+  };
+  const Box reference{5e-4}, small{3e-5};
+  Particles clump;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int k = 0; k < 400; ++k)
+    clump.add(Vec3{1e-4, 2e-4, 3e-4} + 1e-5 * Vec3{u(rng), u(rng), u(rng)}, {}, 0.76e-6, 2000);
+  const Case cases[] = {{reference, clump, true}, {small, blobs(small, 6, false), true},
+                        {reference, blobs(reference, 7, false), false}};
+  for (const Case& c : cases) {
+    CellTable cells;
+    cells.build(c.grains.position, c.box, 1.72e-6);
+    ASSERT_EQ(cells.dense(), c.dense);
+    const int nc = cells.cells_per_side();
+    ASSERT_GE(nc, 3);
+    std::vector<std::array<int, 3>> cell(c.grains.size());
+    for (std::size_t k = 0; k < cell.size(); ++k) cells.cell_of(c.grains.position[k], cell[k][0], cell[k][1], cell[k][2]);
+    const auto near = [nc](int a, int b) {
+      const int d = std::abs(a - b);
+      return d <= 1 || d == nc - 1;
+    };
+    for (std::size_t i = 0; i < cell.size(); i += 7) {
+      std::multiset<std::uint32_t> visited, expected;
+      cells.for_each_near(c.grains.position[i], [&](std::uint32_t k) { visited.insert(k); });
+      for (std::uint32_t k = 0; k < cell.size(); ++k)
+        if (near(cell[i][0], cell[k][0]) && near(cell[i][1], cell[k][1]) && near(cell[i][2], cell[k][2]))
+          expected.insert(k);
+      ASSERT_EQ(visited, expected) << "grain " << i << (c.dense ? ", dense" : ", hashed");
+    }
   }
 }
 
