@@ -10,6 +10,7 @@ add_executable(dustsim
   cmd_run.cpp
   cmd_sweep.cpp
   progress.cpp
+  huge_pages.cpp
 )
 target_link_libraries(dustsim PRIVATE dustsim_core CLI11::CLI11 dustsim_warnings)
 # The figure scripts are found in the source tree the binary was built from.
