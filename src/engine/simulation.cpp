@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <limits>
 #include <stdexcept>
 
 namespace dustsim {
@@ -35,6 +36,10 @@ Simulation::Simulation(Particles particles, Box box, ContactModel model, Simulat
     throw std::invalid_argument("restart: reference positions do not match the grains");
   neighbors_.build(restart.reference_positions, particles_.radius, box_);
   reschedule();
+  // How far the grains have drifted since that build is not known: the exact
+  // test decides until the next build.
+  const double unknown = std::numeric_limits<double>::infinity();
+  drift_bound_.assign(schedule_.parts(), {unknown, unknown, unknown});
 }
 
 void Simulation::refresh() {
@@ -63,6 +68,7 @@ void Simulation::reschedule() {
   for (int t = 0; t < schedule_.parts(); ++t)
     largest_part = std::max(largest_part, schedule_.part(t).last_grain - schedule_.part(t).first_grain);
   scratch_force_.assign(largest_part, Vec3{});
+  drift_bound_.assign(schedule_.parts(), {0.0, 0.0, 0.0});  // the grains are at their reference positions
   scratch_torque_.assign(largest_part, Vec3{});
   uniform_ = UniformPair::detect(particles_);
 }
@@ -235,9 +241,9 @@ bool Simulation::advance(int t, PartForces forces) {
   const ForcePart& part = schedule_.part(t);
   Particles& p = particles_;
   const double dt = settings_.time_step, half_dt = 0.5 * dt;
-  const std::vector<Vec3>& reference = neighbors_.reference_positions();
-  // The Verlet list's own rebuild criterion, checked here while the grains move.
-  const double limit2 = neighbors_.rebuild_distance2();
+  // The largest |v| along each axis after the kicks: dt times it bounds how far
+  // any grain of the part drifts along that axis in this step.
+  double speed[3] = {0.0, 0.0, 0.0};
   if (uniform_ && part.first_grain < part.last_grain) {
     // Like grains: one kick factor for all, so the update is the same for each
     // coordinate and runs over the part's x, y, z as one array (vectorized).
@@ -252,10 +258,7 @@ bool Simulation::advance(int t, PartForces forces) {
     double* __restrict w = &p.spin[first].x;
     const double* __restrict f = &forces.force->x;
     const double* __restrict tau = &forces.torque->x;
-    const double* __restrict x0 = &reference[first].x;
-    double largest = 0.0;  // the largest squared displacement along one axis since the build
-#pragma omp simd reduction(max : largest)
-    for (std::size_t k = 0; k < end; ++k) {
+    const auto update = [&](std::size_t k) {
       double vk = v[k], wk = w[k];
       for (int kick = 0; kick < Kicks; ++kick) {
         vk += kick_v * f[k];
@@ -263,35 +266,68 @@ bool Simulation::advance(int t, PartForces forces) {
       }
       v[k] = vk;
       w[k] = wk;
-      if constexpr (Drift) {
-        x[k] += dt * vk;
-        const double d = x[k] - x0[k];
-        largest = std::max(largest, d * d);
+      if constexpr (Drift) x[k] += dt * vk;
+      return vk;
+    };
+    // Eight grains' coordinates at a time, so that place e holds axis e % 3.
+    double top[24] = {};
+    std::size_t k = 0;
+    for (; k + 24 <= end; k += 24) {
+#pragma omp simd
+      for (std::size_t e = 0; e < 24; ++e) top[e] = std::max(top[e], std::fabs(update(k + e)));
+    }
+    for (; k < end; ++k) top[k % 3] = std::max(top[k % 3], std::fabs(update(k)));
+    for (int e = 0; e < 24; ++e) speed[e % 3] = std::max(speed[e % 3], top[e]);
+  } else {
+    for (std::size_t i = part.first_grain; i < part.last_grain; ++i) {
+      const double kick_v = half_dt * p.inv_mass[i], kick_w = half_dt * p.inv_inertia[i];
+      const Vec3 f = forces.force[i - part.first_grain], tau = forces.torque[i - part.first_grain];
+      Vec3 v = p.velocity[i], w = p.spin[i];
+      for (int kick = 0; kick < Kicks; ++kick) {
+        v += kick_v * f;
+        w += kick_w * tau;
       }
+      p.velocity[i] = v;
+      p.spin[i] = w;
+      if constexpr (Drift) p.position[i] += dt * v;
+      speed[0] = std::max(speed[0], std::fabs(v.x));
+      speed[1] = std::max(speed[1], std::fabs(v.y));
+      speed[2] = std::max(speed[2], std::fabs(v.z));
     }
-    // |d|^2 <= 3 max_axis d^2: below the limit (with a margin far above round-off)
-    // no grain has moved too far; otherwise the exact test decides, as below.
-    if (!Drift || 3.0 * largest <= limit2 * (1.0 - 1e-9)) return false;
-    bool moved = false;
-    for (std::size_t i = part.first_grain; i < part.last_grain; ++i) moved |= norm2(p.position[i] - reference[i]) > limit2;
-    return moved;
   }
+  if constexpr (!Drift) return false;
+  return drifted_beyond_skin(t, speed);
+}
+
+bool Simulation::drifted_beyond_skin(int t, const double (&speed)[3]) {
+  const ForcePart& part = schedule_.part(t);
+  const Particles& p = particles_;
+  const std::vector<Vec3>& reference = neighbors_.reference_positions();
+  // The Verlet list's own rebuild criterion, checked here while the grains move.
+  const double limit2 = neighbors_.rebuild_distance2();
+  // Along each axis no grain has drifted farther than the sum of dt max |v| over
+  // the steps since the build, so |d|^2 <= sum over axes of that squared: while
+  // it stays below the limit (with a margin far above the rounding of the
+  // position updates) no grain needs looking at, and the reference positions
+  // stay unread (at 2 x 250,000 grains a stream from memory every step).
+  std::array<double, 3>& bound = drift_bound_[t];
+  double bound2 = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    bound[a] += settings_.time_step * speed[a];
+    bound2 += bound[a] * bound[a];
+  }
+  if (bound2 <= limit2 * (1.0 - 1e-6)) return false;
+  // |d|^2 <= 3 max_axis d^2: below the limit (with the same margin) no grain has
+  // moved too far; otherwise the exact test decides.
+  const std::size_t first = part.first_grain, end = 3 * (part.last_grain - first);
+  const double* __restrict x = &p.position[first].x;
+  const double* __restrict x0 = &reference[first].x;
+  double largest = 0.0;
+#pragma omp simd reduction(max : largest)
+  for (std::size_t k = 0; k < end; ++k) largest = std::max(largest, (x[k] - x0[k]) * (x[k] - x0[k]));
+  if (3.0 * largest <= limit2 * (1.0 - 1e-6)) return false;
   bool moved = false;
-  for (std::size_t i = part.first_grain; i < part.last_grain; ++i) {
-    const double kick_v = half_dt * p.inv_mass[i], kick_w = half_dt * p.inv_inertia[i];
-    const Vec3 f = forces.force[i - part.first_grain], tau = forces.torque[i - part.first_grain];
-    Vec3 v = p.velocity[i], w = p.spin[i];
-    for (int kick = 0; kick < Kicks; ++kick) {
-      v += kick_v * f;
-      w += kick_w * tau;
-    }
-    p.velocity[i] = v;
-    p.spin[i] = w;
-    if constexpr (Drift) {
-      p.position[i] += dt * v;
-      moved |= norm2(p.position[i] - reference[i]) > limit2;
-    }
-  }
+  for (std::size_t i = part.first_grain; i < part.last_grain; ++i) moved |= norm2(p.position[i] - reference[i]) > limit2;
   return moved;
 }
 

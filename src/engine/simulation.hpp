@@ -6,6 +6,7 @@
 //   F, tau from x(t+dt) and the half-step v, w       (forces depend on velocities)
 //   v += dt/2 F/m,  w += dt/2 tau/I                  (second half kick)
 // Spheres need no orientation for the physics, so none is integrated.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <utility>
@@ -114,6 +115,10 @@ class Simulation {
   // value; false without Drift).
   template <int Kicks, bool Drift>
   bool advance(int part, PartForces forces);
+  // The displacement check after a drift whose largest speeds along x, y, z
+  // were `speed`: true if a grain of the part has moved more than skin/2 since
+  // the last build (the exact test, made only when drift_bound_ cannot rule it out).
+  bool drifted_beyond_skin(int part, const double (&speed)[3]);
   // Steps with the threads taking parts one at a time; they meet twice per step
   // (after the drift: forces need every position; after the forces: before
   // positions change and cross shares are read).
@@ -136,6 +141,9 @@ class Simulation {
   ForceSchedule schedule_;
   std::vector<CrossShare> cross_;
   std::vector<Vec3> scratch_force_, scratch_torque_;  // one part's worth (PartForces)
+  // Per part and axis, a bound on how far any of its grains has drifted along
+  // that axis since the last build (sum of dt max |v|): infinite after a restart.
+  std::vector<std::array<double, 3>> drift_bound_;
   std::vector<int> thread_parts_;
   std::vector<double> thread_busy_;
   KernelConstants constants_;

@@ -155,5 +155,37 @@ TEST(Invariance, SweepingThePartsEqualsSingleSteps) {
   }
 }
 
+// A grain that has moved more than skin/2 since the last build triggers a
+// rebuild in the same step, and no other step rebuilds: the engine's bound on
+// the drift (drift_bound_, which spares it the reference positions) never
+// hides a grain that the exact test would see, nor rebuilds without cause.
+// Random velocities up to 2 m/s on a common 5 m/s drift, a small skin for many
+// rebuilds; one thread with unlike grains (the per-grain path) and two threads
+// with like grains (the vectorized one); grains unsorted, so indices stay put.
+TEST(Invariance, RebuildsExactlyWhenAGrainHasMovedHalfTheSkin) {
+  for (const int threads : {1, 2}) {
+    Particles p = test::random_clump(silica(), threads == 1 ? 216 : 2197, kCentre, 2.0, 1e6, 13);
+    for (Vec3& v : p.velocity) v += Vec3{5.0, 0.0, 0.0};
+    if (threads == 1)
+      for (std::size_t i = 0; i < p.size(); i += 9) p.radius[i] *= 0.98;  // unlike: the per-grain update
+    const double skin = 0.02e-6;
+    const ModelSettings s;
+    Simulation sim(p, Box{kBox}, ContactModel(silica(), s), {s.time_step, skin, threads, false});
+    ASSERT_EQ(threads == 1, ForceSchedule::parts_for(p.size()) == 1);
+    std::uint64_t rebuilds = 0;
+    for (int step = 0; step < kSteps; ++step) {
+      const std::vector<Vec3> reference = sim.neighbors().reference_positions();
+      const std::uint64_t builds = sim.neighbors().builds();
+      sim.step();
+      bool beyond = false;
+      for (std::size_t i = 0; i < p.size(); ++i)
+        beyond |= norm2(sim.particles().position[i] - reference[i]) > 0.25 * skin * skin;
+      ASSERT_EQ(sim.neighbors().builds() - builds, beyond ? 1u : 0u) << "step " << step << ", threads " << threads;
+      rebuilds += beyond ? 1 : 0;
+    }
+    EXPECT_GE(rebuilds, 5u);
+  }
+}
+
 }  // namespace
 }  // namespace dustsim
