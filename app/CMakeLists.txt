@@ -10,8 +10,12 @@ add_executable(dustsim
   cmd_run.cpp
   cmd_sweep.cpp
   progress.cpp
-  huge_pages.cpp
 )
+# Large allocations on huge pages (speed only). Sanitizer runtimes bring their
+# own operator new, which this would clash with.
+if(NOT DUSTSIM_SANITIZE)
+  target_sources(dustsim PRIVATE huge_pages.cpp)
+endif()
 target_link_libraries(dustsim PRIVATE dustsim_core CLI11::CLI11 dustsim_warnings)
 # The figure scripts are found in the source tree the binary was built from.
 target_compile_definitions(dustsim PRIVATE DUSTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -7,7 +7,8 @@
 // the kernel honours when transparent huge pages are set to "madvise" (as on
 // Debian) or "always"; elsewhere the hint is ignored and nothing changes.
 // Measured (2 x 250,000 grains, 300 steps, interleaved runs): one thread +3 %,
-// two threads +6 %. Smaller allocations go to malloc as before.
+// two threads +6 %. Smaller allocations go to malloc as before. Not in
+// sanitizer builds (app/CMakeLists.txt): their runtimes replace operator new.
 #include <sys/mman.h>
 
 #include <cstdlib>

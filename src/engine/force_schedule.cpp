@@ -28,7 +28,7 @@ void ForceSchedule::build(const VerletList& list, const std::vector<Vec3>& posit
     p.incoming_grain.clear();
     p.incoming_slot.clear();
     p.periodic.clear();
-    p.highest_reader = t;
+    p.lowest_reader = p.highest_reader = t;
   }
   const double side = box.side;
   cross_slots_ = 0;
@@ -48,10 +48,12 @@ void ForceSchedule::build(const VerletList& list, const std::vector<Vec3>& posit
           if (tj != ti) {
             parts_[tj].periodic.push_back({a, j, shift, false, true});
             part.highest_reader = std::max(part.highest_reader, tj);  // tj > ti (j > i) reads grain i
+            parts_[tj].lowest_reader = std::min(parts_[tj].lowest_reader, ti);  // and ti reads grain j
           }
         } else if (tj == ti) {
           part.both.add(a, j);
         } else {
+          parts_[tj].lowest_reader = std::min(parts_[tj].lowest_reader, ti);  // ti reads grain j
           parts_[tj].incoming_grain.push_back(j);
           parts_[tj].incoming_slot.push_back(static_cast<std::uint32_t>(part.first_cross + part.own_i.size()));
           part.own_i.add(a, j);

@@ -15,13 +15,15 @@
 // does the work: runs are bit-identical for any thread count. No atomics, no
 // per-thread force arrays.
 //
-// A step can then run as one sweep over the parts (Simulation::run, one
-// thread): a part's forces read the positions of its own grains and of later
-// parts' only (cross pairs are evaluated by the earlier part), so right after
-// part t's forces, once no later part will read t's grains in this step (only
-// periodic pairs do that), t can kick and drift to the next step while its
-// data is still in cache. ForcePart::moves_after_forces says when; the other
-// parts move after the sweep.
+// A step can then run as one sweep over the parts (Simulation::run; on
+// threads, each thread sweeps its run of parts): a part's forces read the
+// positions of its own grains and of later parts' only (cross pairs are
+// evaluated by the earlier part), so right after part t's forces, once every
+// part that reads t's grains is done with this step (earlier parts of the same
+// sweep; later parts read t only through periodic pairs), t can kick and drift
+// to the next step while its data is still in cache.
+// ForcePart::moves_after_forces says when; the other parts move after the
+// sweep (on threads, after all threads are done with their forces).
 //
 // Pairs whose minimum image crosses the periodic boundary keep the image shift
 // found at the build (valid until the next rebuild: no pair moves by a
@@ -76,14 +78,17 @@ struct ForcePart {
   // Cross slots whose share belongs to a grain of this part: incoming_grain[k] gets slot incoming_slot[k].
   std::vector<std::uint32_t> incoming_grain, incoming_slot;
   std::vector<PeriodicPair> periodic;
-  // The last part whose force evaluation reads this part's grains (through a
-  // periodic pair; own_i pairs are read by earlier parts only); this part's
-  // own index when there is none.
-  int highest_reader = 0;
+  // The first and the last part whose force evaluation reads this part's grains
+  // (earlier parts through own_i pairs into this one, which also leave it cross
+  // shares; later parts only through periodic pairs); this part's own index
+  // when there is none.
+  int lowest_reader = 0, highest_reader = 0;
 
-  // Whether a sweep over the parts in order (forces, then kick and drift) may
-  // move this part's grains right after its forces: no later part reads them.
-  bool moves_after_forces(int index) const { return highest_reader <= index; }
+  // Whether a sweep over parts first, first + 1, ... (forces, then kick and
+  // drift; one thread's run of parts) may move this part's grains right after
+  // its forces: every part that reads them, or leaves them shares, lies in the
+  // run no later than this one, so it is done with this step.
+  bool moves_after_forces(int index, int first) const { return lowest_reader >= first && highest_reader <= index; }
 };
 
 class ForceSchedule {

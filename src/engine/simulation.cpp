@@ -67,9 +67,12 @@ void Simulation::reschedule() {
   std::size_t largest_part = 0;
   for (int t = 0; t < schedule_.parts(); ++t)
     largest_part = std::max(largest_part, schedule_.part(t).last_grain - schedule_.part(t).first_grain);
-  scratch_force_.assign(largest_part, Vec3{});
+  // One part's worth for each thread.
+  scratch_stride_ = largest_part;
+  const std::size_t threads = static_cast<std::size_t>(std::max(settings_.threads, 1));
+  scratch_force_.assign(threads * largest_part, Vec3{});
+  scratch_torque_.assign(threads * largest_part, Vec3{});
   drift_bound_.assign(schedule_.parts(), {0.0, 0.0, 0.0});  // the grains are at their reference positions
-  scratch_torque_.assign(largest_part, Vec3{});
   uniform_ = UniformPair::detect(particles_);
 }
 
@@ -88,16 +91,15 @@ void Simulation::step() { run(1); }
 // exist only between runs, where nothing else needs them. Between runs the
 // force arrays hold every grain's complete force.
 //
-// On one thread a step is one sweep over the parts: part t's forces, then,
-// where the schedule allows (ForcePart::moves_after_forces), t's kick and drift
-// to the next step while its grains are still in cache; the remaining parts
-// move after the sweep. Each part goes through the same operations in the same
-// order as in "drift all, then forces of all", on the same data: the same bits.
-// At 2 x 250,000 grains this is 15-30 % faster than two passes over memory. On
-// several threads a step is two phases, drift all, then forces of all (the
-// sweep was tried there: a thread whose parts another thread reads must move
-// them after that one is done, and waiting or sharing that work made 2 x 7200
-// and 2 x 57,000 grains 15-30 % slower on two threads).
+// A step is one sweep over the parts: part t's forces, then, where the
+// schedule allows (ForcePart::moves_after_forces), t's kick and drift to the
+// next step while its grains are still in cache; the remaining parts move
+// after the sweep. On threads each thread sweeps its own run of parts, and a
+// part that a part of another thread reads (only where the threads' runs meet)
+// moves after every thread is done with its forces. Each part goes through the
+// same operations in the same order as in "drift all, then forces of all", on
+// the same data: the same bits for any thread count. At 2 x 250,000 grains the
+// sweep is 15-30 % faster than two passes over memory on one thread.
 void Simulation::run(std::uint64_t steps) {
   if (steps == 0) return;
   if (settings_.threads > 1 && schedule_.parts() > 1) {
@@ -114,9 +116,9 @@ void Simulation::run(std::uint64_t steps) {
     const bool last = s + 1 == steps;  // its second half kick waits for the end of the run
     std::size_t contacts = 0;
     for (int t = 0; t < parts; ++t) {
-      if (!last && schedule_.part(t).moves_after_forces(t)) {
+      if (!last && schedule_.part(t).moves_after_forces(t, 0)) {
         // Forces used right away need no storing: the scratch stays in cache.
-        const PartForces scratch{scratch_force_.data(), scratch_torque_.data()};
+        const PartForces scratch = scratch_forces(0);
         contacts += part_forces(t, scratch);
         moved = kick_and_drift<true>(t, scratch) || moved;
       } else {
@@ -125,7 +127,7 @@ void Simulation::run(std::uint64_t steps) {
     }
     if (!last)
       for (int t = 0; t < parts; ++t)
-        if (!schedule_.part(t).moves_after_forces(t)) moved = kick_and_drift<true>(t, stored_forces(t)) || moved;
+        if (!schedule_.part(t).moves_after_forces(t, 0)) moved = kick_and_drift<true>(t, stored_forces(t)) || moved;
     contacts_ = contacts;
   }
   for (int t = 0; t < parts; ++t) kick(t, stored_forces(t));
@@ -135,7 +137,11 @@ void Simulation::run(std::uint64_t steps) {
 void Simulation::run_threaded(std::uint64_t steps) {
   // The part count depends on the grain count only, which a run does not change.
   const int parts = schedule_.parts();
-  std::vector<unsigned char> moved(parts, 0);
+  // Whether a part's grains moved beyond skin/2, written in step s to moved[s % 2]
+  // and read at the start of step s + 1: two sets, so that a thread starting step
+  // s + 1 cannot overwrite a flag another is still reading (the flags of the
+  // run's first drift go to moved[1], read at the start of step 0).
+  std::vector<unsigned char> moved[2] = {std::vector<unsigned char>(parts, 0), std::vector<unsigned char>(parts, 0)};
   std::vector<std::size_t> contacts(parts, 0);
   std::exception_ptr error;
 #pragma omp parallel num_threads(settings_.threads)
@@ -151,13 +157,13 @@ void Simulation::run_threaded(std::uint64_t steps) {
       for (int t = thread_parts_[me]; t < thread_parts_[me + 1]; ++t) work(t);
       busy += omp_get_wtime() - start;
     };
-    for (std::uint64_t s = 0; s < steps; ++s) {
-      my_parts([&](int t) {
-        moved[t] = s == 0 ? kick_and_drift<false>(t, stored_forces(t)) : kick_and_drift<true>(t, stored_forces(t));
-      });
+    my_parts([&](int t) { moved[1][t] = kick_and_drift<false>(t, stored_forces(t)); });
 #pragma omp barrier
+    for (std::uint64_t s = 0; s < steps; ++s) {
+      const std::vector<unsigned char>& moved_before = moved[(s + 1) % 2];
+      std::vector<unsigned char>& moved_now = moved[s % 2];
       bool any_moved = false;
-      for (int t = 0; t < parts; ++t) any_moved = any_moved || moved[t];
+      for (int t = 0; t < parts; ++t) any_moved = any_moved || moved_before[t];
       if (any_moved) {
 #pragma omp single
         {
@@ -170,9 +176,46 @@ void Simulation::run_threaded(std::uint64_t steps) {
         }  // implicit barrier: every thread sees the new schedule and `error`
       }
       if (error) break;
-      my_parts([&](int t) { contacts[t] = part_forces(t, stored_forces(t)); });
-      // The forces are complete before any grain moves again or a cross share is read.
+      const bool last = s + 1 == steps;  // its second half kick waits for the end of the run
+      const int first = thread_parts_[me], end = thread_parts_[me + 1];
+      // Parts another thread reads must move after the forces; so that each
+      // phase holds about the same work on every thread, every thread leaves as
+      // many parts for then as the thread that must leave the most (its last
+      // parts that could move right away; with few shared parts most still do).
+      const auto must_wait = [&](int t, int thread_first) {
+        return !schedule_.part(t).moves_after_forces(t, thread_first);
+      };
+      int most_waiting = 0;
+      for (int other = 0; other < threads; ++other) {
+        int waiting = 0;
+        for (int t = thread_parts_[other]; t < thread_parts_[other + 1]; ++t) waiting += must_wait(t, thread_parts_[other]);
+        most_waiting = std::max(most_waiting, waiting);
+      }
+      int waiting = 0;
+      for (int t = first; t < end; ++t) waiting += must_wait(t, first);
+      int wait_from = end;  // parts from here on wait, whether they must or not
+      for (int extra = most_waiting - waiting; extra > 0 && wait_from > first;)
+        if (!must_wait(--wait_from, first)) --extra;
+      const auto moves_now = [&](int t) { return !last && t < wait_from && !must_wait(t, first); };
+      my_parts([&](int t) {
+        moved_now[t] = 0;
+        if (moves_now(t)) {
+          const PartForces scratch = scratch_forces(me);
+          contacts[t] = part_forces(t, scratch);
+          moved_now[t] = kick_and_drift<true>(t, scratch);
+        } else {
+          contacts[t] = part_forces(t, stored_forces(t));
+        }
+      });
+      // The forces are complete before the other parts move or their cross shares are read.
 #pragma omp barrier
+      if (!last) {
+        my_parts([&](int t) {
+          if (!moves_now(t)) moved_now[t] = kick_and_drift<true>(t, stored_forces(t));
+        });
+        // Every grain has moved before the next step's forces read them.
+#pragma omp barrier
+      }
       if ((s + 1) % kBalanceInterval == 0) {
         thread_busy_[me] = busy;
         busy = 0.0;
@@ -208,6 +251,11 @@ void Simulation::balance_threads() {
     if (mine > 1 && a - b > a / mine) --split[t + 1];
     else if (theirs > 1 && b - a > b / theirs) ++split[t + 1];
   }
+}
+
+Simulation::PartForces Simulation::scratch_forces(int thread) {
+  const std::size_t offset = static_cast<std::size_t>(thread) * scratch_stride_;
+  return {scratch_force_.data() + offset, scratch_torque_.data() + offset};
 }
 
 Simulation::PartForces Simulation::stored_forces(int t) {

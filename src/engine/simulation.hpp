@@ -93,6 +93,8 @@ class Simulation {
     Vec3* torque;
   };
   PartForces stored_forces(int part);
+  // Thread `thread`'s scratch, a part's worth.
+  PartForces scratch_forces(int thread);
   // Adds the shares of the cross pairs (schedule) to the part's grains: after
   // every part_forces, their forces are then complete.
   void complete_forces(int part, PartForces forces);
@@ -119,9 +121,9 @@ class Simulation {
   // were `speed`: true if a grain of the part has moved more than skin/2 since
   // the last build (the exact test, made only when drift_bound_ cannot rule it out).
   bool drifted_beyond_skin(int part, const double (&speed)[3]);
-  // Steps with the threads taking parts one at a time; they meet twice per step
-  // (after the drift: forces need every position; after the forces: before
-  // positions change and cross shares are read).
+  // Steps with each thread sweeping its run of parts; they meet twice per step
+  // (after the forces: before the parts other threads read move and their
+  // cross shares are read; after those moves: the next forces need every position).
   void run_threaded(std::uint64_t steps);
   // Threads own contiguous runs of parts, thread t parts [thread_parts_[t], thread_parts_[t + 1]),
   // re-balanced every kBalanceInterval steps from the time each thread was busy.
@@ -140,7 +142,8 @@ class Simulation {
   // pairs' shares for their second grains.
   ForceSchedule schedule_;
   std::vector<CrossShare> cross_;
-  std::vector<Vec3> scratch_force_, scratch_torque_;  // one part's worth (PartForces)
+  std::vector<Vec3> scratch_force_, scratch_torque_;  // a part's worth per thread (PartForces)
+  std::size_t scratch_stride_ = 0;                     // the largest part's grains
   // Per part and axis, a bound on how far any of its grains has drifted along
   // that axis since the last build (sum of dt max |v|): infinite after a restart.
   std::vector<std::array<double, 3>> drift_bound_;

@@ -168,6 +168,11 @@ TEST(ForceSchedule, EveryPairOnceAndGrainsTiled) {
     std::size_t covered = 0, slots = 0;
     std::multiset<std::pair<std::uint32_t, std::uint32_t>> once;
     std::vector<std::uint32_t> slot_grain(s.cross_slots(), ~0u), slot_taken(s.cross_slots(), 0);
+    // The first part reading each part's grains, from the pairs themselves.
+    std::vector<int> first_reader(parts);
+    for (int t = 0; t < parts; ++t) first_reader[t] = t;
+    for (int t = 0; t < parts; ++t)
+      for (const std::uint32_t j : s.part(t).own_i.j) first_reader[s.owner_of(j)] = std::min(first_reader[s.owner_of(j)], t);
     for (int t = 0; t < parts; ++t) {
       const ForcePart& part = s.part(t);
       EXPECT_EQ(part.first_grain, covered);
@@ -186,9 +191,13 @@ TEST(ForceSchedule, EveryPairOnceAndGrainsTiled) {
         // This (earlier) part reads j's grain, before the sweep reaches the part owning j.
         EXPECT_LT(t, s.owner_of(part.own_i.j[k]));
       }
-      // Readers are earlier parts only (no periodic pairs here): a sweep moves every part right away.
+      // Readers are earlier parts only (no periodic pairs here): a sweep from the
+      // first part moves every part right away; one that starts later must leave
+      // a part whose readers it has not swept.
       EXPECT_EQ(part.highest_reader, t);
-      EXPECT_TRUE(part.moves_after_forces(t));
+      EXPECT_EQ(part.lowest_reader, first_reader[t]);
+      EXPECT_TRUE(part.moves_after_forces(t, 0));
+      EXPECT_EQ(part.moves_after_forces(t, t), first_reader[t] == t);
       for (std::size_t k = 0; k < part.incoming_grain.size(); ++k) {
         EXPECT_TRUE(owned(part.incoming_grain[k]));
         ++slot_taken.at(part.incoming_slot[k]);
@@ -240,8 +249,10 @@ TEST(ForceSchedule, PairsAcrossTheBoxFacesKeepTheirImageShift) {
   for (const PeriodicPair& q : s.part(0).periodic) across = across || !q.write_j;
   ASSERT_TRUE(across);
   EXPECT_EQ(s.part(0).highest_reader, 1);
-  EXPECT_FALSE(s.part(0).moves_after_forces(0));
-  EXPECT_TRUE(s.part(1).moves_after_forces(1));
+  EXPECT_EQ(s.part(1).lowest_reader, 0);
+  EXPECT_FALSE(s.part(0).moves_after_forces(0, 0));
+  EXPECT_TRUE(s.part(1).moves_after_forces(1, 0));
+  EXPECT_FALSE(s.part(1).moves_after_forces(1, 1));  // a thread sweeping from part 1 on: part 0 reads it
 }
 
 }  // namespace
