@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 #include <limits>
 #include <stdexcept>
@@ -240,16 +241,29 @@ std::vector<int> Simulation::even_split(int parts, int threads) {
   return split;
 }
 
-// Moves a part between neighbouring threads when one was busier than the other
-// by more than a part's worth of work: cores of a shared machine differ in
-// speed. Which thread evaluates a part never changes the result, only the time.
+// Re-splits the parts so that each thread's run is in proportion to the parts
+// per second it managed in the last interval (parts hold about equal work:
+// row_split): cores of a shared machine differ in speed, by 20 % and more here.
+// A split that is off by no more than a part stays as it is. Moving one part
+// per interval, as before, took hundreds of steps to follow a slow core.
+// Which thread evaluates a part never changes the result, only the time.
 void Simulation::balance_threads() {
   std::vector<int>& split = thread_parts_;
-  for (std::size_t t = 0; t + 1 < thread_busy_.size(); ++t) {
-    const int mine = split[t + 1] - split[t], theirs = split[t + 2] - split[t + 1];
-    const double a = thread_busy_[t], b = thread_busy_[t + 1];
-    if (mine > 1 && a - b > a / mine) --split[t + 1];
-    else if (theirs > 1 && b - a > b / theirs) ++split[t + 1];
+  const int threads = static_cast<int>(thread_busy_.size()), parts = split.back();
+  if (parts < threads) return;  // some thread has no part to measure by
+  std::vector<double> rate(threads);
+  double total = 0.0;
+  for (int t = 0; t < threads; ++t) {
+    if (!(thread_busy_[t] > 0.0)) return;  // nothing measured
+    rate[t] = (split[t + 1] - split[t]) / thread_busy_[t];
+    total += rate[t];
+  }
+  double before = 0.0;
+  for (int t = 1; t < threads; ++t) {
+    before += rate[t - 1];
+    const double ideal = parts * before / total;  // where thread t's run would start
+    if (std::fabs(ideal - split[t]) <= 1.0) continue;
+    split[t] = std::clamp(static_cast<int>(std::lround(ideal)), split[t - 1] + 1, parts - (threads - t));
   }
 }
 

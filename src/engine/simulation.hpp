@@ -127,7 +127,7 @@ class Simulation {
   void run_threaded(std::uint64_t steps);
   // Threads own contiguous runs of parts, thread t parts [thread_parts_[t], thread_parts_[t + 1]),
   // re-balanced every kBalanceInterval steps from the time each thread was busy.
-  static constexpr std::uint64_t kBalanceInterval = 64;
+  static constexpr std::uint64_t kBalanceInterval = 32;
   std::vector<int> even_split(int parts, int threads);
   void balance_threads();
 
