@@ -262,8 +262,9 @@ void Simulation::balance_threads() {
   for (int t = 1; t < threads; ++t) {
     before += rate[t - 1];
     const double ideal = parts * before / total;  // where thread t's run would start
-    if (std::fabs(ideal - split[t]) <= 1.0) continue;
-    split[t] = std::clamp(static_cast<int>(std::lround(ideal)), split[t - 1] + 1, parts - (threads - t));
+    const int start = std::fabs(ideal - split[t]) <= 1.0 ? split[t] : static_cast<int>(std::lround(ideal));
+    // Every thread keeps at least one part (and the runs stay in order).
+    split[t] = std::clamp(start, split[t - 1] + 1, parts - (threads - t));
   }
 }
 
