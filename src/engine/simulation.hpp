@@ -86,8 +86,8 @@ class Simulation {
   void compute_forces();
   // Where a part's forces and torques go: entry g - first_grain for grain g.
   // Either the part's slice of Particles::force and torque (stored_forces) or,
-  // on one thread for forces used right after they are computed, a scratch
-  // pair of arrays that stays in cache (no store to and reload from memory).
+  // for forces used right after they are computed, the sweeping thread's
+  // scratch pair of arrays that stays in cache (no store to and reload from memory).
   struct PartForces {
     Vec3* force;
     Vec3* torque;

@@ -51,10 +51,10 @@ Particles blobs(const Box& box, std::uint64_t seed, bool polydisperse) {
   return p;
 }
 
-TEST(VerletList, MatchesBruteForceInSparsePeriodicBox) {
-  const Box box{5e-4};  // the reference box: ~3e7 cells, never allocated
+// The Verlet list of blobs(box, seed) against brute force, like and unlike grains.
+void expect_blobs_match_brute_force(const Box& box, std::uint64_t seed) {
   for (bool poly : {false, true}) {
-    const Particles p = blobs(box, 3, poly);
+    const Particles p = blobs(box, seed, poly);
     VerletList list(0.2e-6);
     list.build(p, box);
     const PairSet expected = brute_force(p, box, 0.2e-6);
@@ -63,19 +63,13 @@ TEST(VerletList, MatchesBruteForceInSparsePeriodicBox) {
   }
 }
 
+TEST(VerletList, MatchesBruteForceInSparsePeriodicBox) {
+  expect_blobs_match_brute_force(Box{5e-4}, 3);  // the reference box: ~3e7 cells, never allocated
+}
+
 // A small box: the grains' bounding box spans it, yet holds few cells: the
 // dense cell table, with blobs straddling the faces and the corner.
-TEST(VerletList, MatchesBruteForceInSmallPeriodicBoxWithDenseCells) {
-  const Box box{3e-5};
-  for (bool poly : {false, true}) {
-    const Particles p = blobs(box, 4, poly);
-    VerletList list(0.2e-6);
-    list.build(p, box);
-    const PairSet expected = brute_force(p, box, 0.2e-6);
-    EXPECT_GT(expected.size(), 500u);
-    EXPECT_EQ(listed(list, p.size()), expected);
-  }
-}
+TEST(VerletList, MatchesBruteForceInSmallPeriodicBoxWithDenseCells) { expect_blobs_match_brute_force(Box{3e-5}, 4); }
 
 TEST(VerletList, SmallBoxFallsBackToAllPairs) {
   const Box box{4e-6};  // fewer than three cells per side
