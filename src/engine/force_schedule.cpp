@@ -28,13 +28,20 @@ void ForceSchedule::build(const VerletList& list, const std::vector<Vec3>& posit
     p.incoming_grain.clear();
     p.incoming_slot.clear();
     p.periodic.clear();
-    p.lowest_reader = p.highest_reader = t;
+    p.own_j_part.clear();
+    p.lowest_periodic_reader = p.highest_periodic_reader = t;
   }
   const double side = box.side;
   cross_slots_ = 0;
+  struct CrossPair {
+    int tj;
+    std::uint32_t i, j;
+  };
+  std::vector<CrossPair> cross;
   for (int ti = 0; ti < parts; ++ti) {
     ForcePart& part = parts_[ti];
     part.first_cross = cross_slots_;
+    cross.clear();
     for (std::size_t i = part.first_grain; i < part.last_grain; ++i) {
       for (const std::uint32_t j : list.neighbors_of(i)) {
         const int tj = j < part.last_grain ? ti : owner_of(j);
@@ -47,21 +54,50 @@ void ForceSchedule::build(const VerletList& list, const std::vector<Vec3>& posit
           part.periodic.push_back({a, j, shift, true, ti == tj});
           if (tj != ti) {
             parts_[tj].periodic.push_back({a, j, shift, false, true});
-            part.highest_reader = std::max(part.highest_reader, tj);  // tj > ti (j > i) reads grain i
-            parts_[tj].lowest_reader = std::min(parts_[tj].lowest_reader, ti);  // and ti reads grain j
+            part.highest_periodic_reader = std::max(part.highest_periodic_reader, tj);  // tj > ti (j > i) reads grain i
+            parts_[tj].lowest_periodic_reader = std::min(parts_[tj].lowest_periodic_reader, ti);  // and ti reads grain j
           }
         } else if (tj == ti) {
           part.both.add(a, j);
         } else {
-          parts_[tj].lowest_reader = std::min(parts_[tj].lowest_reader, ti);  // ti reads grain j
-          parts_[tj].incoming_grain.push_back(j);
-          parts_[tj].incoming_slot.push_back(static_cast<std::uint32_t>(part.first_cross + part.own_i.size()));
-          part.own_i.add(a, j);
+          cross.push_back({tj, a, j});
         }
       }
     }
+    // By the part owning j, in grain order within one (stable), so that the
+    // pairs into later threads' runs are a tail (ThreadFaces). Part tj's
+    // incoming slots stay in the order of (part owning i, grain i).
+    std::stable_sort(cross.begin(), cross.end(), [](const CrossPair& a, const CrossPair& b) { return a.tj < b.tj; });
+    for (const CrossPair& c : cross) {
+      parts_[c.tj].incoming_grain.push_back(c.j);
+      parts_[c.tj].incoming_slot.push_back(static_cast<std::uint32_t>(part.first_cross + part.own_i.size()));
+      part.own_i.add(c.i, c.j);
+      part.own_j_part.push_back(c.tj);
+    }
     cross_slots_ += part.own_i.size();
   }
+}
+
+std::size_t ForcePart::own_i_into(int part) const {
+  return static_cast<std::size_t>(std::lower_bound(own_j_part.begin(), own_j_part.end(), part) - own_j_part.begin());
+}
+
+void ForceSchedule::find_faces(const std::vector<int>& split, ThreadFaces& out) const {
+  out.pairs.clear();
+  out.slot.clear();
+  out.cut.assign(parts_.size(), 0);
+  out.first.assign(parts_.size(), 0);
+  for (std::size_t run = 0; run + 1 < split.size(); ++run)
+    for (int t = split[run]; t < split[run + 1]; ++t) {
+      const ForcePart& part = parts_[t];
+      const std::size_t cut = part.own_i_into(split[run + 1]);
+      out.cut[t] = cut;
+      out.first[t] = out.size();
+      for (std::size_t k = cut; k < part.own_i.size(); ++k) {
+        out.pairs.add(part.own_i.i[k], part.own_i.j[k]);
+        out.slot.push_back(static_cast<std::uint32_t>(part.first_cross + k));
+      }
+    }
 }
 
 }  // namespace dustsim

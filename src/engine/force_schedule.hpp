@@ -5,8 +5,9 @@
 // The grains (sorted along a space-filling curve, so index ranges are compact
 // regions of space) are split into contiguous index ranges, "parts", of about
 // kGrainsPerPart grains; their number depends on the grain count only, never
-// on the threads. Threads take parts one at a time (dynamic scheduling: a
-// slower core simply does fewer). A part writes forces only to its own grains:
+// on the threads. Each thread sweeps a contiguous run of parts (Simulation
+// re-splits the runs as the threads' speeds differ). A part writes forces only
+// to its own grains:
 //   - a pair with both grains in the part is evaluated by it and written to both;
 //   - a pair across two parts is evaluated by the part owning i, which writes
 //     i's share and leaves j's share in a cross slot; after all parts are done,
@@ -24,6 +25,16 @@
 // to the next step while its data is still in cache.
 // ForcePart::moves_after_forces says when; the other parts move after the
 // sweep (on threads, after all threads are done with their forces).
+//
+// On threads, a pair from one thread's run of parts into a later thread's
+// ("face pairs", ThreadFaces: where the clusters of a collision touch) would
+// hold back the later part: it may not move before the earlier thread has read
+// its grains and left it its shares. Instead the face pairs are evaluated
+// before the sweep, between two barriers, and the sweep adds their shares; as
+// each part's own_i pairs are sorted by the part owning j, a thread's face
+// pairs are the tail of each part's own_i, and adding their shares after the
+// other own_i pairs' is the same additions in the same order as evaluating the
+// whole list in the sweep (one thread): the same bits.
 //
 // Pairs whose minimum image crosses the periodic boundary keep the image shift
 // found at the build (valid until the next rebuild: no pair moves by a
@@ -73,22 +84,41 @@ struct PeriodicPair {
 struct ForcePart {
   std::size_t first_grain = 0, last_grain = 0;  // grains [first, last) belong to this part
   PairList both;                 // both grains here
-  PairList own_i;                // i here, j in a later part; pair k leaves j's share in cross slot first_cross + k
+  // i here, j in a later part; pair k leaves j's share in cross slot first_cross + k.
+  // Sorted by the part owning j (own_j_part[k], non-decreasing), in grain order within one.
+  PairList own_i;
+  std::vector<int> own_j_part;
   std::size_t first_cross = 0;
   // Cross slots whose share belongs to a grain of this part: incoming_grain[k] gets slot incoming_slot[k].
   std::vector<std::uint32_t> incoming_grain, incoming_slot;
   std::vector<PeriodicPair> periodic;
-  // The first and the last part whose force evaluation reads this part's grains
-  // (earlier parts through own_i pairs into this one, which also leave it cross
-  // shares; later parts only through periodic pairs); this part's own index
-  // when there is none.
-  int lowest_reader = 0, highest_reader = 0;
+  // The first and the last other part whose periodic pairs read this part's
+  // grains; this part's own index when there is none.
+  int lowest_periodic_reader = 0, highest_periodic_reader = 0;
 
+  // The first own_i pair whose grain j lies in part `part` or later.
+  std::size_t own_i_into(int part) const;
   // Whether a sweep over parts first, first + 1, ... (forces, then kick and
   // drift; one thread's run of parts) may move this part's grains right after
-  // its forces: every part that reads them, or leaves them shares, lies in the
-  // run no later than this one, so it is done with this step.
-  bool moves_after_forces(int index, int first) const { return lowest_reader >= first && highest_reader <= index; }
+  // its forces: every part that reads them is done with this step. Parts of
+  // the run read it through own_i pairs (earlier in the run, so swept before);
+  // parts of earlier runs through face pairs (evaluated before the sweep); the
+  // periodic pairs' readers must lie in the run no later than this part.
+  bool moves_after_forces(int index, int first) const {
+    return lowest_periodic_reader >= first && highest_periodic_reader <= index;
+  }
+};
+
+// The face pairs of one split of the parts into threads' runs (thread k sweeps
+// parts [split[k], split[k + 1])): each part's own_i pairs whose grain j lies
+// beyond its thread's run, listed part by part.
+struct ThreadFaces {
+  PairList pairs;                   // face pair f: (pairs.i[f], pairs.j[f])
+  std::vector<std::uint32_t> slot;  // its cross slot
+  std::vector<std::size_t> cut;     // per part: its own_i pairs from cut[t] on are face pairs
+  std::vector<std::size_t> first;   // per part: the face index of its own_i[cut[t]]
+
+  std::size_t size() const { return pairs.size(); }
 };
 
 class ForceSchedule {
@@ -102,6 +132,8 @@ class ForceSchedule {
   int parts() const { return static_cast<int>(parts_.size()); }
   const ForcePart& part(int t) const { return parts_[t]; }
   int owner_of(std::size_t grain) const;
+  // The face pairs of a split into runs (split[0] = 0 < split[1] < ... = parts()).
+  void find_faces(const std::vector<int>& split, ThreadFaces& out) const;
   // Cross slots in all (own_i pairs of every part).
   std::size_t cross_slots() const { return cross_slots_; }
 

@@ -19,6 +19,24 @@ PairInertia pair_inertia(const Particles& p, std::size_t i, std::size_t j) {
   return {2.0 / (p.inv_mass[i] + p.inv_mass[j]), 2.0 / (p.inv_inertia[i] + p.inv_inertia[j])};
 }
 
+// Evaluates the touching pairs among (i[k], j[k]), k in [begin, end), block by
+// block and hands each to write(block, forces, lane); returns their number.
+template <class Write>
+std::size_t each_contact(const GrainArrays& grains, const UniformPair* uniform, const KernelConstants& constants,
+                         const std::uint32_t* i, const std::uint32_t* j, std::size_t begin, std::size_t end,
+                         Write&& write) {
+  ContactBlock in;
+  BlockForces b;
+  std::size_t contacts = 0;
+  for (std::size_t next = begin; next < end;) {
+    next = gather_contacts(grains, uniform, i, j, next, end, in);
+    evaluate_contacts(constants, uniform, in, b);
+    contacts += static_cast<std::size_t>(in.count);
+    for (int k = 0; k < in.count; ++k) write(in, b, k);
+  }
+  return contacts;
+}
+
 }  // namespace
 
 Simulation::Simulation(Particles particles, Box box, ContactModel model, SimulationSettings settings)
@@ -149,9 +167,11 @@ void Simulation::run_threaded(std::uint64_t steps) {
   {
     const int me = omp_get_thread_num(), threads = omp_get_num_threads();
 #pragma omp single
-    if (thread_parts_.size() != static_cast<std::size_t>(threads) + 1 || thread_parts_.back() != parts)
-      thread_parts_ = even_split(parts, threads);
-    // implicit barrier
+    {
+      if (thread_parts_.size() != static_cast<std::size_t>(threads) + 1 || thread_parts_.back() != parts)
+        thread_parts_ = even_split(parts, threads);
+      find_faces();
+    }  // implicit barrier
     double busy = 0.0;  // this thread's seconds of work since the last balancing
     const auto my_parts = [&](auto&& work) {
       const double start = omp_get_wtime();
@@ -171,6 +191,7 @@ void Simulation::run_threaded(std::uint64_t steps) {
           try {
             rebuild();
             if (schedule_.parts() != parts) throw std::logic_error("the part count changed within a run");
+            find_faces();
           } catch (...) {
             error = std::current_exception();
           }
@@ -179,10 +200,18 @@ void Simulation::run_threaded(std::uint64_t steps) {
       if (error) break;
       const bool last = s + 1 == steps;  // its second half kick waits for the end of the run
       const int first = thread_parts_[me], end = thread_parts_[me + 1];
-      // Parts another thread reads must move after the forces; so that each
-      // phase holds about the same work on every thread, every thread leaves as
-      // many parts for then as the thread that must leave the most (its last
-      // parts that could move right away; with few shared parts most still do).
+      // The pairs between the threads' runs first, shared evenly; every thread
+      // is done with them before any grain moves.
+      if (faces_.size() > 0) {
+        const double start = omp_get_wtime();
+        face_forces(faces_.size() * me / threads, faces_.size() * (me + 1) / threads);
+        busy += omp_get_wtime() - start;
+#pragma omp barrier
+      }
+      // Parts another thread reads through periodic pairs must move after the
+      // forces; so that each phase holds about the same work on every thread,
+      // every thread leaves as many parts for then as the thread that must leave
+      // the most (its last parts that could move right away).
       const auto must_wait = [&](int t, int thread_first) {
         return !schedule_.part(t).moves_after_forces(t, thread_first);
       };
@@ -202,19 +231,22 @@ void Simulation::run_threaded(std::uint64_t steps) {
         moved_now[t] = 0;
         if (moves_now(t)) {
           const PartForces scratch = scratch_forces(me);
-          contacts[t] = part_forces(t, scratch);
+          contacts[t] = part_forces(t, scratch, &faces_);
           moved_now[t] = kick_and_drift<true>(t, scratch);
         } else {
-          contacts[t] = part_forces(t, stored_forces(t));
+          contacts[t] = part_forces(t, stored_forces(t), &faces_);
         }
       });
-      // The forces are complete before the other parts move or their cross shares are read.
+      if (last || most_waiting > 0) {
+        // The forces are complete before the other parts move or their cross shares are read.
 #pragma omp barrier
+        if (!last)
+          my_parts([&](int t) {
+            if (!moves_now(t)) moved_now[t] = kick_and_drift<true>(t, stored_forces(t));
+          });
+      }
+      // Every grain has moved before the next step's forces read them.
       if (!last) {
-        my_parts([&](int t) {
-          if (!moves_now(t)) moved_now[t] = kick_and_drift<true>(t, stored_forces(t));
-        });
-        // Every grain has moved before the next step's forces read them.
 #pragma omp barrier
       }
       if ((s + 1) % kBalanceInterval == 0) {
@@ -222,7 +254,10 @@ void Simulation::run_threaded(std::uint64_t steps) {
         busy = 0.0;
 #pragma omp barrier
 #pragma omp single
-        balance_threads();
+        {
+          balance_threads();
+          find_faces();
+        }  // implicit barrier
       }
     }
     if (!error) my_parts([&](int t) { kick(t, stored_forces(t)); });
@@ -266,6 +301,12 @@ void Simulation::balance_threads() {
     // Every thread keeps at least one part (and the runs stay in order).
     split[t] = std::clamp(start, split[t - 1] + 1, parts - (threads - t));
   }
+}
+
+void Simulation::find_faces() {
+  schedule_.find_faces(thread_parts_, faces_);
+  face_share_.resize(faces_.size());
+  face_touching_.resize(faces_.size());
 }
 
 Simulation::PartForces Simulation::scratch_forces(int thread) {
@@ -394,7 +435,23 @@ bool Simulation::drifted_beyond_skin(int t, const double (&speed)[3]) {
   return moved;
 }
 
-std::size_t Simulation::part_forces(int t, PartForces out) {
+void Simulation::face_forces(std::size_t begin, std::size_t end) {
+  for (std::size_t f = begin; f < end; ++f) {
+    face_touching_[f] = 0;
+    cross_[faces_.slot[f]] = CrossShare{};  // pairs apart leave nothing
+  }
+  const UniformPair* uniform = uniform_ ? &*uniform_ : nullptr;
+  // The same arithmetic as the sweep's own_i pairs (part_forces): the same bits.
+  each_contact(GrainArrays::of(particles_), uniform, constants_, faces_.pairs.i.data(), faces_.pairs.j.data(), begin,
+               end, [&](const ContactBlock& in, const BlockForces& b, int k) {
+                 const Vec3 force{b.fx[k], b.fy[k], b.fz[k]};
+                 face_touching_[in.pair[k]] = 1;
+                 face_share_[in.pair[k]] = {force, Vec3{b.tix[k], b.tiy[k], b.tiz[k]}};
+                 cross_[faces_.slot[in.pair[k]]] = {-force, Vec3{b.tjx[k], b.tjy[k], b.tjz[k]}};
+               });
+}
+
+std::size_t Simulation::part_forces(int t, PartForces out, const ThreadFaces* faces) {
   const ForcePart& part = schedule_.part(t);
   const Particles& p = particles_;
   const std::size_t first = part.first_grain, count = part.last_grain - first;
@@ -403,36 +460,39 @@ std::size_t Simulation::part_forces(int t, PartForces out) {
   // Grain g of the part is entry g - first of `out`.
   Vec3* __restrict force = out.force;
   Vec3* __restrict torque = out.torque;
+  // own_i pairs from `cut` on are face pairs, evaluated before (face_forces).
+  const std::size_t cut = faces ? faces->cut[t] : part.own_i.size();
   CrossShare* cross = cross_.data() + part.first_cross;
-  std::fill(cross, cross + part.own_i.size(), CrossShare{});  // pairs apart leave nothing
+  std::fill(cross, cross + cut, CrossShare{});  // pairs apart leave nothing
   const GrainArrays grains = GrainArrays::of(p);
   const UniformPair* uniform = uniform_ ? &*uniform_ : nullptr;
-  ContactBlock in;
-  BlockForces b;
   std::size_t contacts = 0;
 
-  // Evaluates the touching pairs of a list block by block and hands each to `write`.
-  const auto each_contact = [&](const PairList& list, auto&& write) {
-    for (std::size_t next = 0; next < list.size();) {
-      next = gather_contacts(grains, uniform, list.i.data(), list.j.data(), next, list.size(), in);
-      evaluate_contacts(constants_, uniform, in, b);
-      contacts += static_cast<std::size_t>(in.count);
-      for (int k = 0; k < in.count; ++k) write(k);
-    }
-  };
-  each_contact(part.both, [&](int k) {
-    const Vec3 f{b.fx[k], b.fy[k], b.fz[k]};
-    force[in.i[k] - first] += f;
-    force[in.j[k] - first] -= f;
-    torque[in.i[k] - first] += Vec3{b.tix[k], b.tiy[k], b.tiz[k]};
-    torque[in.j[k] - first] += Vec3{b.tjx[k], b.tjy[k], b.tjz[k]};
-  });
-  each_contact(part.own_i, [&](int k) {
-    const Vec3 f{b.fx[k], b.fy[k], b.fz[k]};
-    force[in.i[k] - first] += f;
-    torque[in.i[k] - first] += Vec3{b.tix[k], b.tiy[k], b.tiz[k]};
-    cross[in.pair[k]] = {-f, Vec3{b.tjx[k], b.tjy[k], b.tjz[k]}};
-  });
+  contacts += each_contact(grains, uniform, constants_, part.both.i.data(), part.both.j.data(), 0, part.both.size(),
+                           [&](const ContactBlock& in, const BlockForces& b, int k) {
+                             const Vec3 f{b.fx[k], b.fy[k], b.fz[k]};
+                             force[in.i[k] - first] += f;
+                             force[in.j[k] - first] -= f;
+                             torque[in.i[k] - first] += Vec3{b.tix[k], b.tiy[k], b.tiz[k]};
+                             torque[in.j[k] - first] += Vec3{b.tjx[k], b.tjy[k], b.tjz[k]};
+                           });
+  contacts += each_contact(grains, uniform, constants_, part.own_i.i.data(), part.own_i.j.data(), 0, cut,
+                           [&](const ContactBlock& in, const BlockForces& b, int k) {
+                             const Vec3 f{b.fx[k], b.fy[k], b.fz[k]};
+                             force[in.i[k] - first] += f;
+                             torque[in.i[k] - first] += Vec3{b.tix[k], b.tiy[k], b.tiz[k]};
+                             cross[in.pair[k]] = {-f, Vec3{b.tjx[k], b.tjy[k], b.tjz[k]}};
+                           });
+  // The face pairs' shares for grain i, in list order after the others: the
+  // additions the whole list would make (a pair apart adds nothing, not even a zero).
+  for (std::size_t k = cut; k < part.own_i.size(); ++k) {
+    const std::size_t f = faces->first[t] + (k - cut);
+    if (!face_touching_[f]) continue;
+    const CrossShare& share = face_share_[f];
+    force[part.own_i.i[k] - first] += share.force;
+    torque[part.own_i.i[k] - first] += share.torque;
+    ++contacts;
+  }
 
   // Pairs across the periodic boundary: the one-contact reference law.
   for (const PeriodicPair& q : part.periodic) {

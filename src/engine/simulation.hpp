@@ -106,10 +106,16 @@ class Simulation {
   //   part_forces:    zeroes the part's forces and torques, sums its pairs'
   //                   contributions and fills its cross slots; returns the
   //                   contacts it evaluated (each contact is evaluated once);
+  //                   with `faces`, its face pairs' shares come from face_forces;
   //   kick:           complete_forces, then v += dt/2 F/m, w += dt/2 tau/I.
   template <bool FinishPrevious>
   bool kick_and_drift(int part, PartForces forces);
-  std::size_t part_forces(int part, PartForces out);
+  std::size_t part_forces(int part, PartForces out, const ThreadFaces* faces = nullptr);
+  // Evaluates face pairs [begin, end) of faces_: grain i's share to face_share_,
+  // grain j's to its cross slot (face_touching_: whether the pair touches).
+  void face_forces(std::size_t begin, std::size_t end);
+  // faces_ (and room for their shares) for the schedule and thread_parts_.
+  void find_faces();
   void kick(int part, PartForces forces);
   // The arithmetic both use, so that a kick there and one here give the same
   // bits: Kicks half kicks (v += dt/2 F/m, w += dt/2 tau/I, one after the
@@ -122,8 +128,9 @@ class Simulation {
   // the last build (the exact test, made only when drift_bound_ cannot rule it out).
   bool drifted_beyond_skin(int part, const double (&speed)[3]);
   // Steps with each thread sweeping its run of parts; they meet twice per step
-  // (after the forces: before the parts other threads read move and their
-  // cross shares are read; after those moves: the next forces need every position).
+  // (after the face pairs between their runs: before any grain moves; after
+  // the sweep: the next forces need every position), and once more where a
+  // part read by another thread through a periodic pair must wait.
   void run_threaded(std::uint64_t steps);
   // Threads own contiguous runs of parts, thread t parts [thread_parts_[t], thread_parts_[t + 1]),
   // re-balanced every kBalanceInterval steps from the time each thread was busy.
@@ -149,6 +156,11 @@ class Simulation {
   std::vector<std::array<double, 3>> drift_bound_;
   std::vector<int> thread_parts_;
   std::vector<double> thread_busy_;
+  // The pairs between the threads' runs (thread_parts_), evaluated before each
+  // sweep, and what each does to its grain i (the sweep adds it).
+  ThreadFaces faces_;
+  std::vector<CrossShare> face_share_;
+  std::vector<unsigned char> face_touching_;
   KernelConstants constants_;
   std::optional<UniformPair> uniform_;  // set when all grains are alike
 };

@@ -109,10 +109,11 @@ TEST(Invariance, VerletSkinChangesOnlyRebuildTiming) {
 // The force schedule's parts depend on the grain count only and every grain's
 // forces are summed in the same order whichever thread evaluates them: any
 // thread count gives the same bits. Two systems with several parts per thread
-// (force_schedule.hpp) and runs long enough for rebuilds: one compact clump,
-// where the threads share many parts (they move after all forces are done),
-// and two clumps side by side, as in a collision, where the threads share none
-// and each sweeps all its parts (each in its own scratch, at the same time).
+// (force_schedule.hpp) and runs long enough for rebuilds and re-splits of the
+// threads' runs: one compact clump, where many pairs join the threads' runs
+// (face pairs, evaluated before the sweep), and two clumps side by side, as in
+// a collision, where the runs meet where the clumps do (each thread sweeping
+// its parts in its own scratch, at the same time).
 TEST(Invariance, ThreadCountChangesNothing) {
   const Particles one_clump = test::random_clump(silica(), 12000, kCentre, 2.0, 1e6, 11);
   Particles two_clumps = test::random_clump(silica(), 6000, kCentre - Vec3{1.5e-5, 0, 0}, 2.0, 1e6, 12);
@@ -120,20 +121,18 @@ TEST(Invariance, ThreadCountChangesNothing) {
   for (std::size_t k = 0; k < right.size(); ++k)
     two_clumps.add(right.position[k], right.velocity[k], right.radius[k], silica().density, 1, right.spin[k]);
   for (const Particles* p : {&one_clump, static_cast<const Particles*>(&two_clumps)}) {
-    const bool apart = p == &two_clumps;
-    SCOPED_TRACE(apart ? "two clumps" : "one clump");
+    SCOPED_TRACE(p == &two_clumps ? "two clumps" : "one clump");
     const Simulation one = simulate(*p, 0.1e-6, 1);
     const Simulation two = simulate(*p, 0.1e-6, 2);
     const Simulation three = simulate(*p, 0.1e-6, 3);
-    // How many of the second thread's parts (of an even split) move right after their forces.
+    // The pairs between the two threads' runs of an even split.
     ForceSchedule schedule;
     schedule.build(one.neighbors(), one.neighbors().reference_positions(), Box{kBox});
     const int parts = schedule.parts();
     ASSERT_GE(parts, 6);
-    int movable = 0;
-    for (int t = parts / 2; t < parts; ++t) movable += schedule.part(t).moves_after_forces(t, parts / 2);
-    if (apart) EXPECT_GE(2 * movable, parts - parts / 2);  // most: only parts where the clumps meet in the order wait
-    else EXPECT_LT(movable, parts - parts / 2);
+    ThreadFaces faces;
+    schedule.find_faces({0, parts / 2, parts}, faces);
+    EXPECT_GT(faces.size(), 100u);  // 797 and 565 (of ~34,000 listed pairs)
     EXPECT_GT(one.neighbors().builds(), 1u);
     const auto same = [](const Vec3& x) { return x; };
     EXPECT_EQ(max_mismatch(one.particles(), two.particles(), same), 0.0);

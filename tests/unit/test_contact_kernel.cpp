@@ -9,6 +9,7 @@
 
 #include "engine/contact_kernel.hpp"
 #include "engine/force_schedule.hpp"
+#include "engine/spatial_order.hpp"
 #include "support/grain_systems.hpp"
 
 namespace dustsim {
@@ -152,13 +153,21 @@ TEST(ContactKernel, UniformPairNeedsEveryGrainAlike) {
   EXPECT_FALSE(UniformPair::detect(p).has_value());
 }
 
+// A clump in the order the simulation stores it (along the space-filling curve):
+// a part's neighbours then lie in several parts, in no particular order.
+Particles curve_ordered_clump(int n, const Box& box) {
+  Particles p = test::random_clump(silica(), n, {5e-5, 5e-5, 5e-5}, 0.0, 0.0, 3);
+  permute(p, spatial_order(p.position, box, 2 * silica().grain_radius + 0.2e-6));
+  return p;
+}
+
 // Every listed pair lands exactly once in `both` or in `own_i` of the part that
 // owns i; each own_i pair's cross slot is incoming to exactly the part owning j,
 // for grain j; parts tile the grains.
 TEST(ForceSchedule, EveryPairOnceAndGrainsTiled) {
   const Material m = silica();
-  const Particles p = test::random_clump(m, 1000, {5e-5, 5e-5, 5e-5}, 0.0, 0.0, 3);
   const Box box{1e-4};
+  const Particles p = curve_ordered_clump(1000, box);
   VerletList list(0.2e-6);
   list.build(p, box);
   for (const int parts : {1, 2, 3, 5}) {
@@ -168,11 +177,6 @@ TEST(ForceSchedule, EveryPairOnceAndGrainsTiled) {
     std::size_t covered = 0, slots = 0;
     std::multiset<std::pair<std::uint32_t, std::uint32_t>> once;
     std::vector<std::uint32_t> slot_grain(s.cross_slots(), ~0u), slot_taken(s.cross_slots(), 0);
-    // The first part reading each part's grains, from the pairs themselves.
-    std::vector<int> first_reader(parts);
-    for (int t = 0; t < parts; ++t) first_reader[t] = t;
-    for (int t = 0; t < parts; ++t)
-      for (const std::uint32_t j : s.part(t).own_i.j) first_reader[s.owner_of(j)] = std::min(first_reader[s.owner_of(j)], t);
     for (int t = 0; t < parts; ++t) {
       const ForcePart& part = s.part(t);
       EXPECT_EQ(part.first_grain, covered);
@@ -184,20 +188,31 @@ TEST(ForceSchedule, EveryPairOnceAndGrainsTiled) {
         once.insert({part.both.i[k], part.both.j[k]});
       }
       EXPECT_EQ(part.first_cross, slots);
+      ASSERT_EQ(part.own_j_part.size(), part.own_i.size());
       for (std::size_t k = 0; k < part.own_i.size(); ++k) {
         EXPECT_TRUE(owned(part.own_i.i[k]) && !owned(part.own_i.j[k]));
         once.insert({part.own_i.i[k], part.own_i.j[k]});
         slot_grain[slots++] = part.own_i.j[k];
         // This (earlier) part reads j's grain, before the sweep reaches the part owning j.
-        EXPECT_LT(t, s.owner_of(part.own_i.j[k]));
+        EXPECT_EQ(part.own_j_part[k], s.owner_of(part.own_i.j[k]));
+        EXPECT_LT(t, part.own_j_part[k]);
+        // Sorted by j's part, in grain order within one.
+        if (k > 0) {
+          EXPECT_LE(part.own_j_part[k - 1], part.own_j_part[k]);
+          if (part.own_j_part[k - 1] == part.own_j_part[k]) {
+            EXPECT_LE(part.own_i.i[k - 1], part.own_i.i[k]);
+          }
+        }
       }
-      // Readers are earlier parts only (no periodic pairs here): a sweep from the
-      // first part moves every part right away; one that starts later must leave
-      // a part whose readers it has not swept.
-      EXPECT_EQ(part.highest_reader, t);
-      EXPECT_EQ(part.lowest_reader, first_reader[t]);
+      for (int later = t + 1; later <= parts; ++later) {
+        const std::size_t into = part.own_i_into(later);
+        for (std::size_t k = 0; k < part.own_i.size(); ++k) EXPECT_EQ(k >= into, part.own_j_part[k] >= later);
+      }
+      // No periodic pairs here: nothing holds a part back, whichever part a thread's sweep starts from.
+      EXPECT_EQ(part.highest_periodic_reader, t);
+      EXPECT_EQ(part.lowest_periodic_reader, t);
       EXPECT_TRUE(part.moves_after_forces(t, 0));
-      EXPECT_EQ(part.moves_after_forces(t, t), first_reader[t] == t);
+      EXPECT_TRUE(part.moves_after_forces(t, t));
       for (std::size_t k = 0; k < part.incoming_grain.size(); ++k) {
         EXPECT_TRUE(owned(part.incoming_grain[k]));
         ++slot_taken.at(part.incoming_slot[k]);
@@ -220,6 +235,52 @@ TEST(ForceSchedule, EveryPairOnceAndGrainsTiled) {
   }
   EXPECT_EQ(ForceSchedule::parts_for(14400), 14);
   EXPECT_EQ(ForceSchedule::parts_for(10), 1);
+}
+
+// The face pairs of a split into threads' runs are exactly the listed pairs
+// whose grains lie in different runs, each with its cross slot; for each part
+// they are the tail of its own_i from cut on, numbered from first on.
+TEST(ForceSchedule, FacePairsAreThePairsBetweenTheThreadsRuns) {
+  const Material m = silica();
+  const Box box{1e-4};
+  const Particles p = curve_ordered_clump(3000, box);
+  VerletList list(0.2e-6);
+  list.build(p, box);
+  ForceSchedule s;
+  s.build(list, p.position, box, 7);
+  for (const std::vector<int>& split : {std::vector<int>{0, 7}, {0, 3, 7}, {0, 1, 2, 7}, {0, 2, 4, 6, 7}}) {
+    const auto run_of = [&](std::size_t grain) {
+      return std::upper_bound(split.begin(), split.end(), s.owner_of(grain)) - split.begin() - 1;
+    };
+    std::set<std::pair<std::uint32_t, std::uint32_t>> expected;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (const std::uint32_t j : list.neighbors_of(i))
+        if (run_of(i) != run_of(j)) expected.insert({static_cast<std::uint32_t>(i), j});
+    ThreadFaces faces;
+    s.find_faces(split, faces);
+    ASSERT_EQ(faces.size(), expected.size());
+    ASSERT_EQ(faces.slot.size(), faces.size());
+    if (split.size() > 2) {
+      EXPECT_GT(faces.size(), 0u);
+    }
+    std::set<std::pair<std::uint32_t, std::uint32_t>> found;
+    for (int t = 0; t < s.parts(); ++t) {
+      const ForcePart& part = s.part(t);
+      ASSERT_LE(faces.cut[t], part.own_i.size());
+      for (std::size_t k = 0; k < part.own_i.size(); ++k) {
+        const bool face = run_of(part.own_i.i[k]) != run_of(part.own_i.j[k]);
+        EXPECT_EQ(face, k >= faces.cut[t]);
+        if (!face) continue;
+        const std::size_t f = faces.first[t] + (k - faces.cut[t]);
+        ASSERT_LT(f, faces.size());
+        EXPECT_EQ(faces.pairs.i[f], part.own_i.i[k]);
+        EXPECT_EQ(faces.pairs.j[f], part.own_i.j[k]);
+        EXPECT_EQ(faces.slot[f], part.first_cross + k);
+        found.insert({faces.pairs.i[f], faces.pairs.j[f]});
+      }
+    }
+    EXPECT_EQ(found, expected);
+  }
 }
 
 // A clump straddling a corner of the periodic box: its pairs go to the periodic
@@ -248,8 +309,8 @@ TEST(ForceSchedule, PairsAcrossTheBoxFacesKeepTheirImageShift) {
   bool across = false;
   for (const PeriodicPair& q : s.part(0).periodic) across = across || !q.write_j;
   ASSERT_TRUE(across);
-  EXPECT_EQ(s.part(0).highest_reader, 1);
-  EXPECT_EQ(s.part(1).lowest_reader, 0);
+  EXPECT_EQ(s.part(0).highest_periodic_reader, 1);
+  EXPECT_EQ(s.part(1).lowest_periodic_reader, 0);
   EXPECT_FALSE(s.part(0).moves_after_forces(0, 0));
   EXPECT_TRUE(s.part(1).moves_after_forces(1, 0));
   EXPECT_FALSE(s.part(1).moves_after_forces(1, 1));  // a thread sweeping from part 1 on: part 0 reads it
