@@ -172,7 +172,8 @@ void Simulation::run_threaded(std::uint64_t steps) {
         thread_parts_ = even_split(parts, threads);
       find_faces();
     }  // implicit barrier
-    double busy = 0.0;  // this thread's seconds of work since the last balancing
+    // This thread's seconds of work since the last balancing: sweeping its parts, and face pairs.
+    double busy = 0.0, face_busy = 0.0;
     const auto my_parts = [&](auto&& work) {
       const double start = omp_get_wtime();
       for (int t = thread_parts_[me]; t < thread_parts_[me + 1]; ++t) work(t);
@@ -200,12 +201,15 @@ void Simulation::run_threaded(std::uint64_t steps) {
       if (error) break;
       const bool last = s + 1 == steps;  // its second half kick waits for the end of the run
       const int first = thread_parts_[me], end = thread_parts_[me + 1];
-      // The pairs between the threads' runs first, shared evenly; every thread
-      // is done with them before any grain moves.
+      // The pairs between the threads' runs first (each thread its share,
+      // face_split_); every thread is done with them before any grain moves.
       if (faces_.size() > 0) {
         const double start = omp_get_wtime();
-        face_forces(faces_.size() * me / threads, faces_.size() * (me + 1) / threads);
-        busy += omp_get_wtime() - start;
+        const auto face_index = [&](int k) {
+          return static_cast<std::size_t>(std::lround(face_split_[k] * static_cast<double>(faces_.size())));
+        };
+        face_forces(face_index(me), face_index(me + 1));
+        face_busy += omp_get_wtime() - start;
 #pragma omp barrier
       }
       // Parts another thread reads through periodic pairs must move after the
@@ -251,11 +255,13 @@ void Simulation::run_threaded(std::uint64_t steps) {
       }
       if ((s + 1) % kBalanceInterval == 0) {
         thread_busy_[me] = busy;
-        busy = 0.0;
+        face_busy_[me] = face_busy;
+        busy = face_busy = 0.0;
 #pragma omp barrier
 #pragma omp single
         {
           balance_threads();
+          balance_faces();
           find_faces();
         }  // implicit barrier
       }
@@ -273,6 +279,9 @@ std::vector<int> Simulation::even_split(int parts, int threads) {
   std::vector<int> split(threads + 1);
   for (int t = 0; t <= threads; ++t) split[t] = static_cast<int>(static_cast<long>(parts) * t / threads);
   thread_busy_.assign(threads, 0.0);
+  face_busy_.assign(threads, 0.0);
+  face_split_.resize(threads + 1);
+  for (int t = 0; t <= threads; ++t) face_split_[t] = static_cast<double>(t) / threads;
   return split;
 }
 
@@ -307,6 +316,29 @@ void Simulation::find_faces() {
   schedule_.find_faces(thread_parts_, faces_);
   face_share_.resize(faces_.size());
   face_touching_.resize(faces_.size());
+}
+
+// Re-splits the face pairs in proportion to the pairs per second each thread
+// evaluated in the last interval: the threads wait for each other after them,
+// and their cost differs between the threads (which grains are in whose cache)
+// by up to 2x here. Each thread keeps a share of at least 1 / (4 threads), to
+// go on measuring. Like the parts' split: timing only.
+void Simulation::balance_faces() {
+  const int threads = static_cast<int>(face_busy_.size());
+  std::vector<double> rate(threads);
+  double total = 0.0;
+  for (int t = 0; t < threads; ++t) {
+    if (!(face_busy_[t] > 0.0)) return;  // nothing measured (no face pairs)
+    rate[t] = std::max(face_split_[t + 1] - face_split_[t], 1e-3) / face_busy_[t];
+    total += rate[t];
+  }
+  const double floor = 0.25 / threads;
+  // Shares in proportion to the rates, raised to the floor and renormalised.
+  std::vector<double> share(threads);
+  double sum = 0.0;
+  for (int t = 0; t < threads; ++t) sum += share[t] = std::max(rate[t] / total, floor);
+  for (int t = 0; t < threads; ++t) face_split_[t + 1] = face_split_[t] + share[t] / sum;
+  face_split_[threads] = 1.0;
 }
 
 Simulation::PartForces Simulation::scratch_forces(int thread) {

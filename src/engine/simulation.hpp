@@ -137,6 +137,7 @@ class Simulation {
   static constexpr std::uint64_t kBalanceInterval = 32;
   std::vector<int> even_split(int parts, int threads);
   void balance_threads();
+  void balance_faces();
 
   Particles particles_;
   Box box_;
@@ -159,6 +160,9 @@ class Simulation {
   // The pairs between the threads' runs (thread_parts_), evaluated before each
   // sweep, and what each does to its grain i (the sweep adds it).
   ThreadFaces faces_;
+  // Thread t evaluates face pairs [face_split_[t], face_split_[t + 1]) times their
+  // number, re-split every kBalanceInterval steps from the time each took (face_busy_).
+  std::vector<double> face_split_, face_busy_;
   std::vector<CrossShare> face_share_;
   std::vector<unsigned char> face_touching_;
   KernelConstants constants_;
