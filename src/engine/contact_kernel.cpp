@@ -67,10 +67,14 @@ std::size_t gather(const GrainArrays& g, const UniformPair& u, const std::uint32
     const std::uint32_t a = pair_i[next], b = pair_j[next];
     // Partner j of a pair kPrefetchAhead places on: in a large cluster it is often
     // far away in memory (where the space-filling curve jumps); ask for its lines now.
+    // A 24-byte record straddles two 64-byte lines for one grain in four (offsets
+    // 48 and 56 mod 64): its first and its last double. Asking for the last one
+    // too gains 6-7 % at 2 x 250,000 grains (one thread) and costs 1-2 % at 2 x 7200.
     const std::size_t ahead = 3 * std::size_t{pair_j[std::min(next + kPrefetchAhead, end - 1)]};
-    __builtin_prefetch(x + ahead);
-    __builtin_prefetch(v + ahead);
-    __builtin_prefetch(w + ahead);
+    for (const double* array : {x, v, w}) {
+      __builtin_prefetch(array + ahead);
+      __builtin_prefetch(array + ahead + 2);
+    }
     const std::size_t i = 3 * std::size_t{a}, j = 3 * std::size_t{b};
     const double dx = x[i] - x[j], dy = x[i + 1] - x[j + 1], dz = x[i + 2] - x[j + 2];
     double reach;
