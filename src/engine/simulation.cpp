@@ -113,12 +113,14 @@ void Simulation::step() { run(1); }
 // A step is one sweep over the parts: part t's forces, then, where the
 // schedule allows (ForcePart::moves_after_forces), t's kick and drift to the
 // next step while its grains are still in cache; the remaining parts move
-// after the sweep. On threads each thread sweeps its own run of parts, and a
-// part that a part of another thread reads (only where the threads' runs meet)
-// moves after every thread is done with its forces. Each part goes through the
-// same operations in the same order as in "drift all, then forces of all", on
-// the same data: the same bits for any thread count. At 2 x 250,000 grains the
-// sweep is 15-30 % faster than two passes over memory on one thread.
+// after the sweep. On threads each thread sweeps its own run of parts; the
+// pairs between two threads' runs (face pairs, force_schedule.hpp) are
+// evaluated before the sweep, so only a part that another thread reads through
+// a periodic pair moves after every thread is done with its forces. Each part
+// goes through the same operations in the same order as in "drift all, then
+// forces of all", on the same data: the same bits for any thread count. At
+// 2 x 250,000 grains the sweep is 15-30 % faster than two passes over memory
+// on one thread.
 void Simulation::run(std::uint64_t steps) {
   if (steps == 0) return;
   if (settings_.threads > 1 && schedule_.parts() > 1) {
