@@ -34,7 +34,10 @@
 // each part's own_i pairs are sorted by the part owning j, a thread's face
 // pairs are the tail of each part's own_i, and adding their shares after the
 // other own_i pairs' is the same additions in the same order as evaluating the
-// whole list in the sweep (one thread): the same bits.
+// whole list in the sweep (one thread): the same bits. This relies on the
+// contact kernel giving a pair the same bits in whichever lane of a block it
+// lands (face pairs are blocked differently): true of its branch-free, exactly
+// rounded arithmetic, not of approximate reciprocals or -ffast-math.
 //
 // Pairs whose minimum image crosses the periodic boundary keep the image shift
 // found at the build (valid until the next rebuild: no pair moves by a

@@ -170,10 +170,14 @@ void Simulation::run_threaded(std::uint64_t steps) {
     const int me = omp_get_thread_num(), threads = omp_get_num_threads();
 #pragma omp single
     {
-      if (thread_parts_.size() != static_cast<std::size_t>(threads) + 1 || thread_parts_.back() != parts)
-        thread_parts_ = even_split(parts, threads);
-      find_faces();
-    }  // implicit barrier
+      try {
+        if (thread_parts_.size() != static_cast<std::size_t>(threads) + 1 || thread_parts_.back() != parts)
+          thread_parts_ = even_split(parts, threads);
+        find_faces();
+      } catch (...) {
+        error = std::current_exception();
+      }
+    }  // implicit barrier: every thread sees `error`
     // This thread's seconds of work since the last balancing: sweeping its parts, and face pairs.
     double busy = 0.0, face_busy = 0.0;
     const auto my_parts = [&](auto&& work) {
@@ -181,9 +185,9 @@ void Simulation::run_threaded(std::uint64_t steps) {
       for (int t = thread_parts_[me]; t < thread_parts_[me + 1]; ++t) work(t);
       busy += omp_get_wtime() - start;
     };
-    my_parts([&](int t) { moved[1][t] = kick_and_drift<false>(t, stored_forces(t)); });
+    if (!error) my_parts([&](int t) { moved[1][t] = kick_and_drift<false>(t, stored_forces(t)); });
 #pragma omp barrier
-    for (std::uint64_t s = 0; s < steps; ++s) {
+    for (std::uint64_t s = 0; s < steps && !error; ++s) {
       const std::vector<unsigned char>& moved_before = moved[(s + 1) % 2];
       std::vector<unsigned char>& moved_now = moved[s % 2];
       bool any_moved = false;
@@ -262,10 +266,14 @@ void Simulation::run_threaded(std::uint64_t steps) {
 #pragma omp barrier
 #pragma omp single
         {
-          balance_threads();
-          balance_faces();
-          find_faces();
-        }  // implicit barrier
+          try {
+            balance_threads();
+            balance_faces();
+            find_faces();
+          } catch (...) {
+            error = std::current_exception();
+          }
+        }  // implicit barrier: `error` ends the loop for every thread
       }
     }
     if (!error) my_parts([&](int t) { kick(t, stored_forces(t)); });

@@ -127,10 +127,10 @@ class Simulation {
   // were `speed`: true if a grain of the part has moved more than skin/2 since
   // the last build (the exact test, made only when drift_bound_ cannot rule it out).
   bool drifted_beyond_skin(int part, const double (&speed)[3]);
-  // Steps with each thread sweeping its run of parts; they meet twice per step
-  // (after the face pairs between their runs: before any grain moves; after
-  // the sweep: the next forces need every position), and once more where a
-  // part read by another thread through a periodic pair must wait.
+  // Steps with each thread sweeping its run of parts; they meet after the
+  // sweep (the next forces need every position), after the face pairs between
+  // their runs when there are any (before any grain moves), and after the
+  // forces where a part read by another thread through a periodic pair must wait.
   void run_threaded(std::uint64_t steps);
   // Threads own contiguous runs of parts, thread t parts [thread_parts_[t], thread_parts_[t + 1]),
   // re-balanced every kBalanceInterval steps from the time each thread was busy.

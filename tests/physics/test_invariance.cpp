@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <numeric>
 #include <random>
+#include <vector>
 
 #include "engine/simulation.hpp"
 #include "support/grain_systems.hpp"
@@ -113,15 +114,20 @@ TEST(Invariance, VerletSkinChangesOnlyRebuildTiming) {
 // threads' runs: one compact clump, where many pairs join the threads' runs
 // (face pairs, evaluated before the sweep), and two clumps side by side, as in
 // a collision, where the runs meet where the clumps do (each thread sweeping
-// its parts in its own scratch, at the same time).
+// its parts in its own scratch, at the same time); and a clump straddling the
+// box corner, where face pairs and pairs across the periodic faces (whose
+// parts wait for the end of the forces) meet.
 TEST(Invariance, ThreadCountChangesNothing) {
   const Particles one_clump = test::random_clump(silica(), 12000, kCentre, 2.0, 1e6, 11);
   Particles two_clumps = test::random_clump(silica(), 6000, kCentre - Vec3{1.5e-5, 0, 0}, 2.0, 1e6, 12);
   const Particles right = test::random_clump(silica(), 6000, kCentre + Vec3{1.5e-5, 0, 0}, 2.0, 1e6, 13);
   for (std::size_t k = 0; k < right.size(); ++k)
     two_clumps.add(right.position[k], right.velocity[k], right.radius[k], silica().density, 1, right.spin[k]);
-  for (const Particles* p : {&one_clump, static_cast<const Particles*>(&two_clumps)}) {
-    SCOPED_TRACE(p == &two_clumps ? "two clumps" : "one clump");
+  Particles corner_clump = test::random_clump(silica(), 8000, Vec3{0, 0, 0}, 2.0, 1e6, 14);
+  for (Vec3& x : corner_clump.position) x = Vec3{Box{kBox}.fold(x.x), Box{kBox}.fold(x.y), Box{kBox}.fold(x.z)};
+  const std::vector<const Particles*> systems = {&one_clump, &two_clumps, &corner_clump};
+  for (const Particles* p : systems) {
+    SCOPED_TRACE(p == &two_clumps ? "two clumps" : p == &corner_clump ? "corner clump" : "one clump");
     const Simulation one = simulate(*p, 0.1e-6, 1);
     const Simulation two = simulate(*p, 0.1e-6, 2);
     const Simulation three = simulate(*p, 0.1e-6, 3);
@@ -132,7 +138,14 @@ TEST(Invariance, ThreadCountChangesNothing) {
     ASSERT_GE(parts, 6);
     ThreadFaces faces;
     schedule.find_faces({0, parts / 2, parts}, faces);
-    EXPECT_GT(faces.size(), 100u);  // 797 and 565 (of ~34,000 listed pairs)
+    EXPECT_GT(faces.size(), 100u);  // 797, 565 and 506 (of ~23,000-34,000 listed pairs)
+    std::size_t periodic = 0;
+    for (int t = 0; t < parts; ++t) periodic += schedule.part(t).periodic.size();
+    if (p == &corner_clump) {
+      EXPECT_GT(periodic, 100u);  // 3618
+    } else {
+      EXPECT_EQ(periodic, 0u);
+    }
     EXPECT_GT(one.neighbors().builds(), 1u);
     const auto same = [](const Vec3& x) { return x; };
     EXPECT_EQ(max_mismatch(one.particles(), two.particles(), same), 0.0);
@@ -143,6 +156,20 @@ TEST(Invariance, ThreadCountChangesNothing) {
     }
     EXPECT_EQ(one.contact_count(), two.contact_count());
     EXPECT_EQ(one.contact_count(), three.contact_count());
+  }
+}
+
+// More threads than parts: a thread with no part still takes its share of
+// the face pairs and meets the others at every barrier.
+TEST(Invariance, MoreThreadsThanPartsChangesNothing) {
+  const Particles p = test::random_clump(silica(), 2100, kCentre, 2.0, 1e6, 15);
+  ASSERT_EQ(ForceSchedule::parts_for(p.size()), 2);
+  const Simulation one = simulate(p, 0.1e-6, 1), three = simulate(p, 0.1e-6, 3);
+  EXPECT_GT(one.neighbors().builds(), 1u);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    ASSERT_EQ(one.particles().position[i], three.particles().position[i]) << "grain " << i;
+    ASSERT_EQ(one.particles().velocity[i], three.particles().velocity[i]) << "grain " << i;
+    ASSERT_EQ(one.particles().spin[i], three.particles().spin[i]) << "grain " << i;
   }
 }
 
