@@ -165,7 +165,6 @@ Particles curve_ordered_clump(int n, const Box& box) {
 // owns i; each own_i pair's cross slot is incoming to exactly the part owning j,
 // for grain j; parts tile the grains.
 TEST(ForceSchedule, EveryPairOnceAndGrainsTiled) {
-  const Material m = silica();
   const Box box{1e-4};
   const Particles p = curve_ordered_clump(1000, box);
   VerletList list(0.2e-6);
@@ -241,7 +240,6 @@ TEST(ForceSchedule, EveryPairOnceAndGrainsTiled) {
 // whose grains lie in different runs, each with its cross slot; for each part
 // they are the tail of its own_i from cut on, numbered from first on.
 TEST(ForceSchedule, FacePairsAreThePairsBetweenTheThreadsRuns) {
-  const Material m = silica();
   const Box box{1e-4};
   const Particles p = curve_ordered_clump(3000, box);
   VerletList list(0.2e-6);
