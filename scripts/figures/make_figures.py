@@ -417,7 +417,7 @@ def tau_table(study, n, series):
     lines = [
         "# Table 1: power-law exponent τ of the fragment size distribution",
         "",
-        f"F(s) = C s^-τ fitted over fragment sizes s ≤ {FIT_MAX_SIZE}; "
+        f"F(s) = C s^-τ fitted over the log2 size bins centred at s ≤ {FIT_MAX_SIZE} (the bin 64-127 included); "
         f"{size_label(n)} grains per cluster"
         + (f"; v_frag = {v_frag:.4g} m/s (the report's unit, report.v_frag)." if v_frag else "."),
         "The b = 0.8 column is the b nearest to 0.8 R present (within 0.05); "

@@ -44,7 +44,8 @@ std::vector<double> mass_fraction_per_bin(const nlohmann::json& fragment_sizes, 
 inline constexpr double kPowerLawFitMaxSize = 100.0;
 
 // Power-law fit of F(s) = C s^-tau by least squares on log F against log s,
-// over the sizes s <= kPowerLawFitMaxSize with F > 0.
+// over the bins whose geometric centre s = sqrt(low high) is <= kPowerLawFitMaxSize
+// (the bin [64, 127], centre 90.2, is one) and whose F > 0.
 struct PowerLawFit {
   double tau = 0, tau_err = 0, c = 0;
   int points = 0;

@@ -84,7 +84,7 @@ const std::vector<Column>& columns() {
     add_mean_stdev(c, "growth_efficiency", "1",
                    "the growth efficiency (N1 - N_larger) / N_smaller of Wada et al. (2013)",
                    &OutcomeRow::growth_efficiency, false);
-    c.push_back({"tau", "1", "F(s) = C s^-tau fitted to fragments per unit size, s <= 100",
+    c.push_back({"tau", "1", "F(s) = C s^-tau fitted to fragments per unit size, log2 bins centred at s <= 100",
                  [](const OutcomeRow& r) { return r.fit.ok ? json(r.fit.tau) : json(nullptr); }});
     c.push_back({"tau_err", "1", "standard error of tau (3 or more bins)",
                  [](const OutcomeRow& r) { return r.fit.has_err ? json(r.fit.tau_err) : json(nullptr); }});

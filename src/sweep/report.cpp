@@ -104,7 +104,8 @@ FragmentTables fragment_tables(const Groups& groups, const BValues& b_values, st
   const std::vector<double> centres = bins.centres();
   auto emit = [&](std::size_t n, double v, const std::string& b, const std::vector<double>& f,
                   const std::vector<double>& err) {
-    const double norm = f[0] > 0 ? f[0] : 1.0;  // F(1) = 1
+    // F(1) = 1; a row without single grains stays per unit size per run (docs/sweeps.md).
+    const double norm = f[0] > 0 ? f[0] : 1.0;
     std::vector<double> fn(f.size());
     for (std::size_t k = 0; k < f.size(); ++k) {
       fn[k] = f[k] / norm;

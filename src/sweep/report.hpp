@@ -6,7 +6,8 @@
 //   filling_bavg.csv  filling factor averaged over b, weighted by area (2 b db)
 //   fragments.csv     fragment size distributions F(s) in log2 bins, F(1) = 1,
 //                     per (n, v, b) and area-averaged over b ("avg")
-//   tau.csv           power-law fits F(s) = C s^-tau over s <= 100
+//   tau.csv           power-law fits F(s) = C s^-tau over the bins centred at
+//                     s <= 100 (the bin [64, 127] is one)
 //                     (sweep/fragment_statistics.hpp: bins, fit, area weights)
 //   constants.json    v_frag, v_sound, the Dominik & Tielens (1997) energies and K
 //   summary.md        the above as Markdown
