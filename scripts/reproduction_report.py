@@ -469,8 +469,8 @@ def summary_markdown(s):
                      + rise + ("" if c["within_runs"] else " (the fastest run so far: the maximum may lie beyond)")
                      + "; each seed's own maximum at "
                      f"v = {fmt(c['seeds_maximum_v'], 3)} m/s, filling factor {fmt(c['seeds_maximum_filling_factor'])} "
-                     f"({sum(p['within_runs'] for p in c['per_seed'])} of {len(c['per_seed'])} seeds have theirs "
-                     "below their fastest run). "
+                     f"(seeds with theirs below their fastest run: {sum(p['within_runs'] for p in c['per_seed'])} "
+                     f"of {len(c['per_seed'])}). "
                      f"The reference: {100 * REFERENCE['max_compaction_increase']:.1f} % compaction at "
                      f"{REFERENCE['max_compaction_velocity']:g} m/s (a filling factor of "
                      f"{REFERENCE['max_compaction_increase']:.3f}, or a rise by that fraction: "
@@ -485,10 +485,11 @@ def summary_markdown(s):
         if t is None:
             continue
         crossed = t["seeds"]["n"] if t["seeds"] else 0
-        lines.append(f"b/R = {t['b']:g}: mean X falls below {STICKING_X} at v = "
-                     + (f"{t['v_of_mean']:.3g} m/s" if t["v_of_mean"] else "- (not within the runs)")
-                     + f"; each seed's own crossing {fmt(t['seeds'], 3)} m/s ({crossed} of "
-                     f"{len(t['per_seed'])} seeds cross within their runs).")
+        lines.append(f"b/R = {t['b']:g}: mean X "
+                     + (f"falls below {STICKING_X} at v = {t['v_of_mean']:.3g} m/s" if t["v_of_mean"]
+                        else f"does not fall below {STICKING_X} within the runs")
+                     + (f"; each seed's own crossing {fmt(t['seeds'], 3)} m/s" if crossed else "")
+                     + f" (seeds that cross within their runs: {crossed} of {len(t['per_seed'])}).")
         lines += ["", "| v (m/s) | X | seeds |", "|---|---|---|"]
         for v, st in t["x_by_velocity"].items():
             lines.append(f"| {v} | {fmt(st, 3)} | {st['n']} |")
