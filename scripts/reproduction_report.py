@@ -225,7 +225,7 @@ def tau_table(tau_rows):
             row = {"b": b, "v_table1": v_ref}
             if near and near[0]["tau"] not in ("", "nan"):
                 r = near[0]
-                row.update({"v": float(r["v"]), "tau": float(r["tau"]), "tau_err": float(r["tau_err"]),
+                row.update({"v": float(r["v"]), "tau": float(r["tau"]), "tau_err": float(r["tau_err"]) if r["tau_err"] not in ("", "nan") else None,
                             "points": int(r["points"])})
             out.append(row)
     return out
@@ -499,7 +499,9 @@ def summary_markdown(s):
               "| b/R | v Table 1 (m/s) | v run (m/s) | tau | fit error | points |", "|---|---|---|---|---|---|"]
     for r in s["tau"]:
         if "tau" in r:
-            lines.append(f"| {r['b']:g} | {r['v_table1']:g} | {r['v']:g} | {r['tau']:.3f} | {r['tau_err']:.3f} | {r['points']} |")
+            lines.append(f"| {r['b']:g} | {r['v_table1']:g} | {r['v']:g} | {r['tau']:.3f} | "
+                         + (f"{r['tau_err']:.3f}" if r["tau_err"] is not None else f"- ({r['points']} bins: no error)")
+                         + f" | {r['points']} |")
         else:
             lines.append(f"| {r['b']:g} | {r['v_table1']:g} | - | - | - | - |")
     lines += ["", "## Periodic against open boundaries", ""]

@@ -59,6 +59,15 @@ def main():
     pairs = s["boundaries"]
     assert len(pairs) == 1 and pairs[0]["v"] == 40.0 and pairs[0]["runs"] == 2, pairs
     assert len(s["tau"]) == 12
+    # A fit over two bins has no error (tau.csv leaves tau_err empty): the
+    # table keeps the row, its error None, and the Markdown says why.
+    sys.path.insert(0, os.path.join(source, "scripts"))
+    import reproduction_report
+    rows = [{"b": "0.8", "v": "85", "tau": "7.1", "tau_err": "", "points": "2"},
+            {"b": "0", "v": "85", "tau": "3.5", "tau_err": "0.27", "points": "6"}]
+    by_b = {r["b"]: r for r in reproduction_report.tau_table(rows) if r["v_table1"] == 85.0}
+    assert by_b[0.8]["tau"] == 7.1 and by_b[0.8]["tau_err"] is None and by_b[0.8]["points"] == 2, by_b
+    assert by_b[0.0]["tau_err"] == 0.27, by_b
     md = open(os.path.join(root, "summary.md")).read()
     assert "## Maximum compaction, b = 0" in md and "| reproduction-open | 2 | 2 |" in md
     # The run list: every kept run of the four studies (14, the shared jobs in
