@@ -34,9 +34,10 @@ if(DUSTSIM_SANITIZE)
   add_compile_options(-fsanitize=${DUSTSIM_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${DUSTSIM_SANITIZE})
 endif()
-if(DUSTSIM_FUZZ)
-  add_compile_options(-fsanitize=fuzzer-no-link)
-endif()
+# DUSTSIM_FUZZ: the libFuzzer targets (tests/fuzz) are built, and the layers
+# whose readers they drive carry coverage instrumentation (src/CMakeLists.txt,
+# DUSTSIM_FUZZED_LAYERS); the engine and the rest stay without it, as their
+# tests under the sanitizers run 1.6 times slower with it.
 
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)

@@ -32,6 +32,11 @@ set(experiments_SOURCES
 set(sweep_SOURCES sweep/study.cpp sweep/sweep_runner.cpp sweep/report.cpp sweep/study_results.cpp
   sweep/fragment_statistics.cpp sweep/outcome_table.cpp sweep/outcome_table_writer.cpp)
 
+# The layers that hold what the fuzz targets read (configuration, grain files,
+# checkpoints) and so carry libFuzzer's coverage instrumentation when
+# DUSTSIM_FUZZ is on (tests/fuzz).
+set(DUSTSIM_FUZZED_LAYERS core io)
+
 # What each layer needs from outside the project.
 set(core_LIBS fmt::fmt OpenMP::OpenMP_CXX Threads::Threads)  # OpenMP: the simd loops of every layer
 set(render_LIBS PNG::PNG)
@@ -50,6 +55,9 @@ foreach(layer IN LISTS DUSTSIM_LAYERS)
   add_library(dustsim_${layer} STATIC ${${layer}_SOURCES})
   target_include_directories(dustsim_${layer} PRIVATE ${root} ${CMAKE_BINARY_DIR}/generated)
   target_compile_options(dustsim_${layer} PRIVATE -fno-math-errno -fno-trapping-math)
+  if(DUSTSIM_FUZZ AND layer IN_LIST DUSTSIM_FUZZED_LAYERS)
+    target_compile_options(dustsim_${layer} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
   target_link_libraries(dustsim_${layer} PUBLIC ${${layer}_LIBS} PRIVATE dustsim_warnings)
   if(below)
     list(GET below -1 previous)
