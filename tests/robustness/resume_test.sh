@@ -16,7 +16,9 @@ rm -rf "$work"
 mkdir -p "$work"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
-settings=(--set n=150 --set phi=0.17 --set t_end=6e-6 --set run.settle_window=1e-6 --set box=2e-4 --set v=10 --set seed=4 --set output.thermo_every=1000
+# 60,000 steps: the first checkpoint comes at step 4000, so the kill always
+# lands midway (under the sanitizers too, where a run takes 15 times longer).
+settings=(--set n=150 --set phi=0.17 --set t_end=3e-6 --set run.settle_window=1e-6 --set box=2e-4 --set v=10 --set seed=4 --set output.thermo_every=1000
           --set output.checkpoint_every=4000 --set output.pictures=false --set output.dumps=false --quiet)
 
 wait_for_checkpoint() {
