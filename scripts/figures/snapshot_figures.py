@@ -52,8 +52,26 @@ def tile(images, titles, columns, out, title, tile_inches=3.2):
             ax.set_title(titles[k], fontsize="small")
     if title:
         fig.suptitle(title)
-    st.save_figure(fig, out, dpi=150)
+    save_palette_png(fig, out, dpi=150)
     plt.close(fig)
+
+
+def save_palette_png(fig, out, dpi, colors=128):
+    """`fig` as a PNG of `colors` palette colours, saved atomically to `out`.
+    The tiles are shaded spheres in a few hues: the palette image looks the
+    same and takes a quarter to a third of the RGB one's bytes (Fig. 1's 21
+    tiles of 2 x 7200 grains: 0.77 MB against 2.7 MB). Median cut without
+    dithering, so the same figure gives the same bytes."""
+    import io
+
+    from PIL import Image  # python3-pil, a dependency of python3-matplotlib
+
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png", dpi=dpi, bbox_inches="tight")
+    buffer.seek(0)
+    image = Image.open(buffer).convert("RGB")
+    palette = image.quantize(colors=colors, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
+    st.replace_atomically(out, lambda tmp: palette.save(tmp, format="PNG", optimize=True))
 
 
 def results_of(run_dir):

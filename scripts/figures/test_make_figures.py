@@ -223,6 +223,13 @@ def test_snapshot_figures(folder):
     done = tiles("over-time", os.path.join(folder, "jobs", jobs[0]["id"]), "--out", os.path.join(folder, "fig01.png"))
     assert done.returncode == 0 and "(3 pictures)" in done.stdout, done.stdout + done.stderr  # initial + 2 snapshots
     check_png(os.path.join(folder, "fig01.png"))
+    # A palette PNG (the tiles' few hues in 128 colours), the same bytes when made again.
+    from PIL import Image
+    with Image.open(os.path.join(folder, "fig01.png")) as image:
+        assert image.mode == "P", image.mode
+    first = open(os.path.join(folder, "fig01.png"), "rb").read()
+    done = tiles("over-time", os.path.join(folder, "jobs", jobs[0]["id"]), "--out", os.path.join(folder, "fig01.png"))
+    assert done.returncode == 0 and open(os.path.join(folder, "fig01.png"), "rb").read() == first
     # Nothing to tile, or no study: exit 2 with a message, no traceback.
     done = tiles("finals", folder, "--where", "v=85", "--out", os.path.join(folder, "none.png"))
     assert done.returncode == 2 and "no finished job" in done.stderr and "Traceback" not in done.stderr, done.stderr
