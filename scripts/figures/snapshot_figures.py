@@ -58,7 +58,8 @@ def tile(images, titles, columns, out, title, tile_inches=3.2):
 
 def save_palette_png(fig, out, dpi, colors=128):
     """`fig` as a PNG of `colors` palette colours, saved atomically to `out`.
-    The tiles are shaded spheres in a few hues: the palette image looks the
+    The tiles are shaded spheres in a few hues (by cluster) or in the
+    renderer's stepped filling-factor scale: the palette image looks the
     same and takes a quarter to a third of the RGB one's bytes (Fig. 1's 21
     tiles of 2 x 7200 grains: 0.77 MB against 2.7 MB). Median cut without
     dithering, so the same figure gives the same bytes."""
