@@ -225,8 +225,9 @@ def tau_table(tau_rows):
             row = {"b": b, "v_table1": v_ref}
             if near and near[0]["tau"] not in ("", "nan"):
                 r = near[0]
-                row.update({"v": float(r["v"]), "tau": float(r["tau"]), "tau_err": float(r["tau_err"]) if r["tau_err"] not in ("", "nan") else None,
-                            "points": int(r["points"])})
+                err = r["tau_err"]  # empty for a fit over 2 bins
+                row.update({"v": float(r["v"]), "tau": float(r["tau"]),
+                            "tau_err": float(err) if err not in ("", "nan") else None, "points": int(r["points"])})
             out.append(row)
     return out
 
