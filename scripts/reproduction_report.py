@@ -229,7 +229,10 @@ def transition(rows, b):
     }
 
 
-def tau_table(tau_rows):
+def tau_table(tau_rows, tau_run_rows):
+    """tau at Table 1's velocities: the pooled fit with its fit error, and the
+    seeds' own fits (tau_runs.csv) with their mean and standard deviation
+    (tau.csv's tau_seed_mean, tau_seed_sd)."""
     out = []
     for b in (0.0, 0.8):
         for v_ref in TABLE1_VELOCITIES:
@@ -242,6 +245,14 @@ def tau_table(tau_rows):
                 err = r["tau_err"]  # empty for a fit over 2 bins
                 row.update({"v": float(r["v"]), "tau": float(r["tau"]),
                             "tau_err": float(err) if err not in ("", "nan") else None, "points": int(r["points"])})
+                own = [x for x in tau_run_rows if x["n"] == r["n"] and float(x["v"]) == float(r["v"])
+                       and abs(float(x["b"]) - b) < 1e-6 and x["tau"] not in ("", "nan")]
+                if r.get("seed_fits") not in (None, "", "0"):
+                    sd = r.get("tau_seed_sd", "")
+                    row["seeds"] = {"mean": float(r["tau_seed_mean"]), "sd": float(sd) if sd not in ("", "nan") else None,
+                                    "n": int(r["seed_fits"])}
+                    row["per_seed"] = [{"seed": int(x["seed"]), "tau": float(x["tau"])}
+                                       for x in sorted(own, key=lambda x: int(x["seed"]))]
             out.append(row)
     return out
 
@@ -511,14 +522,21 @@ def summary_markdown(s):
         lines.append("")
     lines += [f"The reference: near {REFERENCE['transition_velocity_b0']:g} m/s at b = 0.", "",
               "## Fragment-size exponent tau (Table 1 velocities)", "",
-              "| b/R | v Table 1 (m/s) | v run (m/s) | tau | fit error | points |", "|---|---|---|---|---|---|"]
+              "tau: the fit of the seeds' pooled distribution, with its fit error and the bins fitted; beside it "
+              "the fits of each seed's own distribution (tau_runs.csv), their mean +- standard deviation, "
+              "and each in seed order.", "",
+              "| b/R | v Table 1 (m/s) | v run (m/s) | tau | fit error | points | seeds' own fits | each seed |",
+              "|---|---|---|---|---|---|---|---|"]
     for r in s["tau"]:
         if "tau" in r:
+            own = r.get("seeds")
             lines.append(f"| {r['b']:g} | {r['v_table1']:g} | {r['v']:g} | {r['tau']:.3f} | "
                          + (f"{r['tau_err']:.3f}" if r["tau_err"] is not None else f"- ({r['points']} bins: no error)")
-                         + f" | {r['points']} |")
+                         + f" | {r['points']} | "
+                         + (f"{fmt(own, 3)} ({own['n']})" if own else "-") + " | "
+                         + (", ".join(f"{x['tau']:.2f}" for x in r.get("per_seed", [])) or "-") + " |")
         else:
-            lines.append(f"| {r['b']:g} | {r['v_table1']:g} | - | - | - | - |")
+            lines.append(f"| {r['b']:g} | {r['v_table1']:g} | - | - | - | - | - | - |")
     lines += ["", "## Periodic against open boundaries", ""]
     if s["boundaries"]:
         lines += ["| v (m/s) | b/R | runs | N1 periodic | N1 open | N2 periodic | N2 open | fragments periodic | fragments open | X periodic | X open |",
@@ -551,7 +569,7 @@ def main(argv=None):
     summary = {"progress": progress(args.root), "reference": REFERENCE, "sticking_x": STICKING_X}
     try:
         with tempfile.TemporaryDirectory() as tmp:
-            rows, open_rows, tau_rows = [], [], []
+            rows, open_rows, tau_rows, tau_run_rows = [], [], [], []
             if periodic:
                 combined = os.path.join(tmp, "combined")
                 if combine(periodic, combined):
@@ -559,6 +577,7 @@ def main(argv=None):
                                         not args.no_figures)
                     rows = read_csv(os.path.join(report, "runs.csv"))
                     tau_rows = read_csv(os.path.join(report, "tau.csv"))
+                    tau_run_rows = read_csv(os.path.join(report, "tau_runs.csv"))
                     constants = load_json(os.path.join(report, "constants.json"))
                     summary["initial_filling_factor"] = constants.get("initial_filling_factor")
             if study_folders(args.root, [OPEN]):
@@ -575,7 +594,7 @@ def main(argv=None):
         return 1
     summary["maximum_compaction_b0"] = maximum_compaction(rows)
     summary["transitions"] = [transition(rows, 0.0), transition(rows, 0.8)]
-    summary["tau"] = tau_table(tau_rows)
+    summary["tau"] = tau_table(tau_rows, tau_run_rows)
     summary["boundaries"] = boundaries(rows, open_rows)
     summary["runs"] = run_list(args.root)
     summary["figures"] = figure_runs(args.root)

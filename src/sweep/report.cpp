@@ -92,40 +92,57 @@ std::string filling_bavg_csv(const BValues& b_values, const std::map<Point, Poin
 }
 
 // fragments.csv and tau.csv: F(s) per (n, v, b) and averaged over b, F(1) = 1,
-// with power-law fits; v over the report's unit v_unit.
+// with power-law fits; v over the report's unit v_unit. tau_runs.csv: the
+// same fit of each run's own F(s), and tau.csv's last columns the mean and
+// sample standard deviation over seeds of those fits (per b, not for "avg").
 struct FragmentTables {
   std::string fragments = "n,v,b,bin_low,bin_high,size_centre,F,F_err\n";
-  std::string tau = "n,v,b,v_over_vfrag,tau,tau_err,C,points\n";
+  std::string tau = "n,v,b,v_over_vfrag,tau,tau_err,C,points,seed_fits,tau_seed_mean,tau_seed_sd\n";
+  std::string tau_runs = "job,n,v,b,seed,tau,tau_err,points\n";
 };
+
+// F(s) normalised to F = 1 in the size-1 bin; a distribution without single
+// grains stays per unit size (docs/sweeps.md).
+std::vector<double> normalised_to_single_grains(const std::vector<double>& f) {
+  const double norm = f[0] > 0 ? f[0] : 1.0;
+  std::vector<double> fn(f.size());
+  for (std::size_t k = 0; k < f.size(); ++k) fn[k] = f[k] / norm;
+  return fn;
+}
 
 FragmentTables fragment_tables(const Groups& groups, const BValues& b_values, std::size_t max_size, double v_unit) {
   FragmentTables out;
   const SizeBins bins(max_size);
   const std::vector<double> centres = bins.centres();
   auto emit = [&](std::size_t n, double v, const std::string& b, const std::vector<double>& f,
-                  const std::vector<double>& err) {
-    // F(1) = 1; a row without single grains stays per unit size per run (docs/sweeps.md).
+                  const std::vector<double>& err, const std::vector<double>& seed_taus) {
     const double norm = f[0] > 0 ? f[0] : 1.0;
-    std::vector<double> fn(f.size());
-    for (std::size_t k = 0; k < f.size(); ++k) {
-      fn[k] = f[k] / norm;
+    const std::vector<double> fn = normalised_to_single_grains(f);
+    for (std::size_t k = 0; k < f.size(); ++k)
       out.fragments += fmt::format("{},{:g},{},{},{},{:.6g},{:.6g},{:.3g}\n", n, v, b, bins.low[k], bins.high[k],
                                    centres[k], fn[k], err[k] / norm);
-    }
     const PowerLawFit fit = fit_power_law(centres, fn);
-    out.tau += fmt::format("{},{:g},{},{:.6g},{},{},{},{}\n", n, v, b, v / v_unit,
+    out.tau += fmt::format("{},{:g},{},{:.6g},{},{},{},{},{},{},{}\n", n, v, b, v / v_unit,
                            fit.ok ? fmt::format("{:.6g}", fit.tau) : "",
                            fit.has_err ? fmt::format("{:.3g}", fit.tau_err) : "",
-                           fit.ok ? fmt::format("{:.6g}", fit.c) : "", fit.points);
+                           fit.ok ? fmt::format("{:.6g}", fit.c) : "", fit.points, seed_taus.size(),
+                           seed_taus.empty() ? "" : fmt::format("{:.6g}", mean(seed_taus)),
+                           seed_taus.size() < 2 ? "" : fmt::format("{:.3g}", sample_stdev(seed_taus)));
   };
   for (const auto& [nv, bs] : b_values) {
     const std::vector<double> w = area_weights(bs);
     std::vector<double> avg(bins.low.size(), 0.0), avg_var(bins.low.size(), 0.0);
     for (std::size_t kb = 0; kb < bs.size(); ++kb) {
       std::vector<std::vector<double>> per_bin(bins.low.size());
+      std::vector<double> seed_taus;  // each run's own fit, where it has one
       for (const StudyRun* r : groups.at({nv.first, nv.second, bs[kb]})) {
         const std::vector<double> h = number_per_unit_size(r->result["fragment_sizes"], bins);
         for (std::size_t k = 0; k < h.size(); ++k) per_bin[k].push_back(h[k]);
+        const PowerLawFit own = fit_power_law(centres, normalised_to_single_grains(h));
+        if (own.ok) seed_taus.push_back(own.tau);
+        out.tau_runs += fmt::format("{},{},{:g},{:g},{},{},{},{}\n", r->job, r->n, r->v, r->b, r->seed,
+                                    own.ok ? fmt::format("{:.6g}", own.tau) : "",
+                                    own.has_err ? fmt::format("{:.3g}", own.tau_err) : "", own.points);
       }
       std::vector<double> f(bins.low.size()), e(bins.low.size());
       for (std::size_t k = 0; k < f.size(); ++k) {
@@ -134,10 +151,10 @@ FragmentTables fragment_tables(const Groups& groups, const BValues& b_values, st
         avg[k] += w[kb] * f[k];
         avg_var[k] += w[kb] * w[kb] * e[k] * e[k];
       }
-      emit(nv.first, nv.second, fmt::format("{:g}", bs[kb]), f, e);
+      emit(nv.first, nv.second, fmt::format("{:g}", bs[kb]), f, e, seed_taus);
     }
     for (double& v : avg_var) v = std::sqrt(v);
-    emit(nv.first, nv.second, "avg", avg, avg_var);
+    emit(nv.first, nv.second, "avg", avg, avg_var, {});
   }
   return out;
 }
@@ -211,7 +228,7 @@ std::string summary_md(const std::string& title, std::size_t finished, std::size
                       std::get<0>(p), std::get<1>(p), std::get<2>(p), st.runs, st.n_s, st.n_s_sem, st.x, st.x_sem,
                       st.phi, st.phi_sem, 100.0 * st.sticking_fraction);
   md += "\nErrors are standard errors of the mean over seeds (random cluster pairs and rotations).\n"
-        "Tables: runs.csv, by_vb.csv, filling_bavg.csv, fragments.csv, tau.csv, constants.json.\n";
+        "Tables: runs.csv, by_vb.csv, filling_bavg.csv, fragments.csv, tau.csv, tau_runs.csv, constants.json.\n";
   return md;
 }
 
@@ -239,6 +256,7 @@ void write_tables(const std::vector<StudyRun>& runs, const Config& base, const F
   write_text_atomically(path("filling_bavg.csv"), filling_bavg_csv(b_values, stats));
   write_text_atomically(path("fragments.csv"), fragments.fragments);
   write_text_atomically(path("tau.csv"), fragments.tau);
+  write_text_atomically(path("tau_runs.csv"), fragments.tau_runs);
   write_text_atomically(path("constants.json"), constants.dump(2) + "\n");
   write_text_atomically(path("summary.md"), summary_md(title, runs.size(), jobs, constants, stats));
 }

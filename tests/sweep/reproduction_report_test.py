@@ -70,9 +70,21 @@ def main():
     import reproduction_report
     rows = [{"b": "0.8", "v": "85", "tau": "7.1", "tau_err": "", "points": "2"},
             {"b": "0", "v": "85", "tau": "3.5", "tau_err": "0.27", "points": "6"}]
-    by_b = {r["b"]: r for r in reproduction_report.tau_table(rows) if r["v_table1"] == 85.0}
+    by_b = {r["b"]: r for r in reproduction_report.tau_table(rows, []) if r["v_table1"] == 85.0}
     assert by_b[0.8]["tau"] == 7.1 and by_b[0.8]["tau_err"] is None and by_b[0.8]["points"] == 2, by_b
     assert by_b[0.0]["tau_err"] == 0.27, by_b
+    assert "seeds" not in by_b[0.0], by_b  # a tau.csv without the seed columns: no seed fits
+    # Beside the pooled fit, the seeds' own (tau.csv's seed columns, and each
+    # seed's value from tau_runs.csv in seed order; other points' runs left out).
+    rows = [{"n": "7200", "b": "0", "v": "10", "tau": "2.6", "tau_err": "0.09", "points": "7",
+             "seed_fits": "2", "tau_seed_mean": "2.55", "tau_seed_sd": "0.0707"}]
+    run_rows = [{"n": "7200", "b": "0", "v": "10", "seed": "2", "tau": "2.6"},
+                {"n": "7200", "b": "0", "v": "10", "seed": "1", "tau": "2.5"},
+                {"n": "7200", "b": "0.8", "v": "10", "seed": "1", "tau": "9"},
+                {"n": "7200", "b": "0", "v": "20", "seed": "1", "tau": "9"}]
+    row = next(r for r in reproduction_report.tau_table(rows, run_rows) if r["b"] == 0.0 and r["v_table1"] == 10.0)
+    assert row["seeds"] == {"mean": 2.55, "sd": 0.0707, "n": 2}, row
+    assert row["per_seed"] == [{"seed": 1, "tau": 2.5}, {"seed": 2, "tau": 2.6}], row
     md = open(os.path.join(root, "summary.md")).read()
     assert "## Maximum compaction, b = 0" in md and "| reproduction-open | 2 | 2 |" in md
     # The run list: every kept run of the four studies (14, the shared jobs in

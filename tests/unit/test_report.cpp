@@ -1,12 +1,16 @@
-// The study report's velocity unit (docs/sweeps.md): v / v_frag in the
-// reference's unit, report.v_frag = 0.17 m/s, with the measured dimer
-// break-up speed beside it.
+// The study report (docs/sweeps.md): v / v_frag in the reference's unit,
+// report.v_frag = 0.17 m/s, with the measured dimer break-up speed beside
+// it; a report per variant; tau fitted to each seed beside the pooled fit.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "support/temp_path.hpp"
@@ -16,11 +20,12 @@ namespace dustsim {
 namespace {
 
 // A finished job's results.json with the keys the report reads (v = 3.4 m/s).
-void write_result(const test::ScratchDir& dir, const std::string& id, double filling_factor = 0.3) {
+void write_result(const test::ScratchDir& dir, const std::string& id, double filling_factor = 0.3,
+                  const nlohmann::json& fragment_sizes = {150, 40, 10}) {
   std::filesystem::create_directories(dir / ("jobs/" + id));
   const nlohmann::json result = {
       {"n1", 150}, {"n2", 40}, {"n_s", 0.05}, {"x", 0.55}, {"outcome", "sticking"}, {"filling_factor", filling_factor},
-      {"fragment_count", 3}, {"fragment_sizes", {150, 40, 10}},
+      {"fragment_count", fragment_sizes.size()}, {"fragment_sizes", fragment_sizes},
       {"clusters", {{{"contacts", 100}, {"filling_factor", 0.2}}, {{"contacts", 100}, {"filling_factor", 0.2}}}},
       {"config", {{"collision", {{"grains", 100}, {"speed", 3.4}, {"impact_parameter", 0.0}, {"seed", 1}}}}}};
   std::ofstream(dir / ("jobs/" + id + "/results.json")) << result.dump();
@@ -112,6 +117,63 @@ TEST(Report, VariantsOfAStudyGetAReportEach) {
   const nlohmann::json ringl = nlohmann::json::parse(read(dir / "report/contact-ringl2012/constants.json"));
   EXPECT_NEAR(jkr["v_frag_dimer_relative"].get<double>(), 0.360, 0.002);
   EXPECT_NEAR(ringl["v_frag_dimer_relative"].get<double>(), 0.310, 0.002);
+}
+
+// The lines of a CSV table after its header, each split at commas.
+std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::istringstream cell_in(line);
+    std::string cell;
+    while (std::getline(cell_in, cell, ',')) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+// Two seeds of one point whose fragments fill only the bins [1] and [2, 3]
+// (geometric centres 1 and sqrt 6): seed 1 four single grains and two dimers,
+// F = (4, 1), seed 2 eight and two, F = (8, 1). Through two points the fit
+// is exact, tau = ln(F(1) / F(2)) / ln(sqrt 6): ln 4 / ln sqrt 6 = 1.5474 and
+// ln 8 / ln sqrt 6 = 2.3211 for the seeds' own fits (mean 1.9343, sample
+// standard deviation ln 2 / ln sqrt 6 / sqrt 2 = 0.5471), and the pooled
+// distribution F = (6, 1) gives exactly 2.
+TEST(Report, TauIsFittedToEachSeedBesideThePooledDistribution) {
+  const test::ScratchDir dir("report-seed-tau");
+  nlohmann::json jobs = nlohmann::json::array();
+  for (int seed : {1, 2})
+    jobs.push_back({{"id", fmt::format("s{}", seed)},
+                    {"overrides", {"v=3.4", fmt::format("seed={}", seed)}},
+                    {"point", {{"v", 3.4}, {"seed", seed}}}});
+  std::ofstream(dir / "manifest.json") << nlohmann::json{{"name", "seeds"}, {"jobs", jobs}, {"config_toml", ""}}.dump();
+  write_result(dir, "s1", 0.3, {1, 1, 1, 1, 2, 2});
+  write_result(dir, "s2", 0.3, {1, 1, 1, 1, 1, 1, 1, 1, 2, 2});
+  write_dimer_report(dir);
+  const double log_centre = std::log(std::sqrt(6.0));
+  const auto tau_rows = csv_rows(read(dir / "report/tau.csv"));
+  ASSERT_EQ(tau_rows.size(), 2u);  // b = 0 and the average over b
+  const auto& pooled = tau_rows[0];
+  ASSERT_EQ(pooled.size(), 11u);
+  EXPECT_EQ(pooled[2], "0");
+  EXPECT_NEAR(std::stod(pooled[4]), 2.0, 1e-5);  // 6 significant digits written
+  EXPECT_EQ(pooled[8], "2");                     // both seeds fitted
+  EXPECT_NEAR(std::stod(pooled[9]), 0.5 * (std::log(4.0) + std::log(8.0)) / log_centre, 1e-5);
+  EXPECT_NEAR(std::stod(pooled[10]), std::log(2.0) / log_centre / std::sqrt(2.0), 1e-3);  // 3 digits written
+  EXPECT_EQ(tau_rows[1][2], "avg");
+  EXPECT_EQ(tau_rows[1][8], "0");  // no seed fits for the average over b
+  const auto run_rows = csv_rows(read(dir / "report/tau_runs.csv"));
+  ASSERT_EQ(run_rows.size(), 2u);
+  EXPECT_EQ(run_rows[0][0], "s1");
+  EXPECT_NEAR(std::stod(run_rows[0][5]), std::log(4.0) / log_centre, 1e-5);
+  EXPECT_EQ(run_rows[0][6], "");   // no error from two points
+  EXPECT_EQ(run_rows[0][7], "2");  // bins fitted
+  EXPECT_EQ(run_rows[1][0], "s2");
+  EXPECT_NEAR(std::stod(run_rows[1][5]), std::log(8.0) / log_centre, 1e-5);
 }
 
 }  // namespace
