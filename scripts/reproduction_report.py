@@ -122,10 +122,12 @@ def run_report(dustsim, study, out, figures):
         script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "figures", "make_figures.py")
         subprocess.run([sys.executable, script, report], check=True, stdout=subprocess.DEVNULL)
     elif os.path.isdir(out):
-        # Without figures the tables are new and the figures already there are
-        # kept as they were (regenerate them without --no-figures).
+        # Without figures the tables are new and the figures already there
+        # (make_figures.py's fig*.png and table1_* files, which dustsim report
+        # does not write) are kept as they were (regenerate them without
+        # --no-figures).
         for name in sorted(os.listdir(out)):
-            if name.endswith(".png") and not os.path.exists(os.path.join(report, name)):
+            if (name.endswith(".png") or name.startswith("table1_")) and not os.path.exists(os.path.join(report, name)):
                 shutil.copy2(os.path.join(out, name), os.path.join(report, name))
     if os.path.isdir(out):
         shutil.rmtree(out)
@@ -219,6 +221,7 @@ def transition(rows, b):
     # splits into two large pieces; N1 / 2N tells the two apart.
     n1, n = by_velocity(rows, b, "n1"), by_velocity(rows, b, "n")
     share = {v: [a / (2.0 * m) for a, m in zip(n1[v], n[v])] for v in n1}
+    phi = by_velocity(rows, b, "filling_factor")
     return {
         "b": b,
         "v_of_mean": crossing(mean_x),
@@ -226,6 +229,7 @@ def transition(rows, b):
         "per_seed": per_seed,
         "x_by_velocity": {f"{v:g}": spread(vals) for v, vals in x.items()},
         "n1_share_by_velocity": {f"{v:g}": spread(vals) for v, vals in share.items()},
+        "filling_by_velocity": {f"{v:g}": spread(vals) for v, vals in phi.items()},
     }
 
 
@@ -516,9 +520,10 @@ def summary_markdown(s):
                         else f"does not fall below {STICKING_X} within the runs")
                      + (f"; each seed's own crossing {fmt(t['seeds'], 3)} m/s" if crossed else "")
                      + f" (seeds that cross within their runs: {crossed} of {len(t['per_seed'])}).")
-        lines += ["", "| v (m/s) | X | N1/2N | seeds |", "|---|---|---|---|"]
+        lines += ["", "| v (m/s) | X | N1/2N | filling factor, largest fragment | seeds |", "|---|---|---|---|---|"]
         for v, st in t["x_by_velocity"].items():
-            lines.append(f"| {v} | {fmt(st, 3)} | {fmt(t['n1_share_by_velocity'][v], 3)} | {st['n']} |")
+            lines.append(f"| {v} | {fmt(st, 3)} | {fmt(t['n1_share_by_velocity'][v], 3)} | "
+                         f"{fmt(t['filling_by_velocity'][v], 3)} | {st['n']} |")
         lines.append("")
     lines += [f"The reference: near {REFERENCE['transition_velocity_b0']:g} m/s at b = 0.", "",
               "## Fragment-size exponent tau (Table 1 velocities)", "",

@@ -60,6 +60,12 @@ def main():
                                       "results.json")))["n1"] / 300 for seed in (1, 2)]
     share = t08["n1_share_by_velocity"]["3"]
     assert share["n"] == 2 and abs(share["mean"] - sum(n1) / 2) < 1e-9, (share, n1)
+    # and the largest fragment's filling factor, over seeds (6 digits of runs.csv).
+    phi08 = [json.load(open(os.path.join(root, "reproduction-peripheral", "jobs", f"b0.8_n150_v3_s{seed}",
+                                         "results.json")))["filling_factor"] for seed in (1, 2)]
+    got = t08["filling_by_velocity"]["3"]
+    assert got["n"] == 2 and abs(got["mean"] - sum(phi08) / 2) < 1e-6, (got, phi08)
+    assert abs(got["sd"] - abs(phi08[0] - phi08[1]) / 2 ** 0.5) < 1e-6, (got, phi08)
     # Periodic and open at 40 m/s, b = 0, both seeds.
     pairs = s["boundaries"]
     assert len(pairs) == 1 and pairs[0]["v"] == 40.0 and pairs[0]["runs"] == 2, pairs
@@ -112,16 +118,19 @@ def main():
         for name in ("fig04_phase_diagram.png", "fig05_filling_vs_v.png"):
             assert os.path.getsize(os.path.join(root, "report", name)) > 1000, name
         # A run with --no-figures renews the tables and keeps the figures
-        # already made, byte for byte (it used to drop report/'s figures).
-        made = {n: open(os.path.join(root, "report", n), "rb").read()
-                for n in os.listdir(os.path.join(root, "report")) if n.endswith(".png")}
+        # already made, byte for byte (it used to drop report/'s figures, and
+        # then the Table 1 files that make_figures.py writes beside them).
+        def figure_files():
+            return {n: open(os.path.join(root, "report", n), "rb").read()
+                    for n in os.listdir(os.path.join(root, "report")) if n.endswith(".png") or n.startswith("table1_")}
+        made = figure_files()
+        assert "table1_tau.md" in made, sorted(made)
         headline = open(os.path.join(root, "headline.png"), "rb").read()
         os.remove(os.path.join(root, "report", "runs.csv"))
         subprocess.run(cmd + ["--no-figures"], check=True, stdout=subprocess.DEVNULL)
         assert os.path.isfile(os.path.join(root, "report", "runs.csv"))
-        kept = {n: open(os.path.join(root, "report", n), "rb").read()
-                for n in os.listdir(os.path.join(root, "report")) if n.endswith(".png")}
-        assert len(made) >= 2 and kept == made, (sorted(made), sorted(kept))
+        kept = figure_files()
+        assert len(made) >= 3 and kept == made, (sorted(made), sorted(kept))
         assert open(os.path.join(root, "headline.png"), "rb").read() == headline
     # Two studies that hold one job id with different configurations are refused.
     bad = os.path.join(root, "reproduction-phase", "jobs", "b0.8_n150_v3_s1", "results.json")
