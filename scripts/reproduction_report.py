@@ -336,7 +336,8 @@ def headline_figure(rows, summary, path):
     bottom.set_xticks(ticks)
     bottom.set_xticklabels([f"{t:g}" for t in ticks])
     bottom.set_ylim(-0.03, 1.05)
-    top.legend(loc="lower right", fontsize=8)
+    # lower left, below the curves at 1-3 m/s (at the right the b = 0.8 R curve falls to 0.02)
+    top.legend(loc="lower left", fontsize=8)
     shown = sum(1 for r in rows if min(abs(float(r["b"])), abs(float(r["b"]) - 0.8)) < 1e-6)
     top.set_title(f"Two clusters of {rows[0]['n']} grains, filling factor 0.205: {shown} collisions\n"
                   "(dots: single seeds; lines: mean and standard deviation over seeds)", fontsize=9)
