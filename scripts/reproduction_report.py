@@ -233,6 +233,11 @@ def transition(rows, b):
     }
 
 
+def optional_float(cell):
+    """A CSV cell as a float, None where the report leaves it empty (or nan)."""
+    return None if cell in (None, "", "nan") else float(cell)
+
+
 def tau_table(tau_rows, tau_run_rows):
     """tau at Table 1's velocities: the pooled fit with its fit error, and the
     seeds' own fits (tau_runs.csv) with their mean and standard deviation
@@ -244,16 +249,15 @@ def tau_table(tau_rows, tau_run_rows):
                     and abs(float(r["v"]) / v_ref - 1.0) <= 0.05]
             near.sort(key=lambda r: abs(float(r["v"]) - v_ref))
             row = {"b": b, "v_table1": v_ref}
-            if near and near[0]["tau"] not in ("", "nan"):
+            if near and optional_float(near[0]["tau"]) is not None:
                 r = near[0]
                 err = r["tau_err"]  # empty for a fit over 2 bins
                 row.update({"v": float(r["v"]), "tau": float(r["tau"]),
-                            "tau_err": float(err) if err not in ("", "nan") else None, "points": int(r["points"])})
-                own = [x for x in tau_run_rows if x["n"] == r["n"] and float(x["v"]) == float(r["v"])
-                       and abs(float(x["b"]) - b) < 1e-6 and x["tau"] not in ("", "nan")]
+                            "tau_err": optional_float(err), "points": int(r["points"])})
                 if r.get("seed_fits") not in (None, "", "0"):
-                    sd = r.get("tau_seed_sd", "")
-                    row["seeds"] = {"mean": float(r["tau_seed_mean"]), "sd": float(sd) if sd not in ("", "nan") else None,
+                    own = [x for x in tau_run_rows if x["n"] == r["n"] and float(x["v"]) == float(r["v"])
+                           and abs(float(x["b"]) - b) < 1e-6 and optional_float(x["tau"]) is not None]
+                    row["seeds"] = {"mean": float(r["tau_seed_mean"]), "sd": optional_float(r.get("tau_seed_sd")),
                                     "n": int(r["seed_fits"])}
                     row["per_seed"] = [{"seed": int(x["seed"]), "tau": float(x["tau"])}
                                        for x in sorted(own, key=lambda x: int(x["seed"]))]

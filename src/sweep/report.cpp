@@ -101,10 +101,13 @@ struct FragmentTables {
   std::string tau_runs = "job,n,v,b,seed,tau,tau_err,points\n";
 };
 
-// F(s) normalised to F = 1 in the size-1 bin; a distribution without single
-// grains stays per unit size (docs/sweeps.md).
+// The divisor that makes F = 1 in the size-1 bin; 1 for a distribution
+// without single grains, which stays per unit size (docs/sweeps.md).
+double single_grain_norm(const std::vector<double>& f) { return f[0] > 0 ? f[0] : 1.0; }
+
+// F(s) divided by single_grain_norm.
 std::vector<double> normalised_to_single_grains(const std::vector<double>& f) {
-  const double norm = f[0] > 0 ? f[0] : 1.0;
+  const double norm = single_grain_norm(f);
   std::vector<double> fn(f.size());
   for (std::size_t k = 0; k < f.size(); ++k) fn[k] = f[k] / norm;
   return fn;
@@ -116,7 +119,7 @@ FragmentTables fragment_tables(const Groups& groups, const BValues& b_values, st
   const std::vector<double> centres = bins.centres();
   auto emit = [&](std::size_t n, double v, const std::string& b, const std::vector<double>& f,
                   const std::vector<double>& err, const std::vector<double>& seed_taus) {
-    const double norm = f[0] > 0 ? f[0] : 1.0;
+    const double norm = single_grain_norm(f);  // F_err scales with F
     const std::vector<double> fn = normalised_to_single_grains(f);
     for (std::size_t k = 0; k < f.size(); ++k)
       out.fragments += fmt::format("{},{:g},{},{},{},{:.6g},{:.6g},{:.3g}\n", n, v, b, bins.low[k], bins.high[k],
