@@ -28,8 +28,8 @@ Headline numbers (definitions in docs/reproduction.md, "What is compared"):
   - the velocity where sticking turns into fragmentation at b = 0 and at
     b = 0.8 R: where the mean X = (N1 - N2) / 2N (the two largest fragments
     over the two clusters' grains) first falls below 0.15 going up in v,
-    interpolated in log v between the grid's velocities; also each seed's own
-    crossing;
+    interpolated in log v between the velocities that every seed ran; also
+    each seed's own crossing, over all of its runs;
   - tau, the fitted exponent of the fragment distribution (dustsim report's
     tau.csv, with its fit uncertainty) at Table 1's velocities, b = 0 and 0.8 R
     (the nearest velocity of the grid within 5 %);
@@ -212,7 +212,13 @@ def transition(rows, b):
     x = by_velocity(rows, b, "x")
     if not x:
         return None
-    mean_x = [(v, statistics.fmean(vals)) for v, vals in x.items()]
+    # The mean X's crossing rests on the velocities that every seed ran: a
+    # velocity that another study ran with fewer seeds (the phase diagram's
+    # one seed at 0.8 R and 5 m/s, beside the peripheral study's three at
+    # 4.93 m/s) would put one seed's X into a curve of means.
+    most = max(len(vals) for vals in x.values())
+    mean_x = [(v, statistics.fmean(vals)) for v, vals in x.items() if len(vals) == most]
+    fewer = [v for v, vals in x.items() if len(vals) < most]
     per_seed = []
     for seed, runs in sorted(seeds_of(rows, b).items()):
         per_seed.append({"seed": seed, "v": crossing([(v, float(r["x"])) for v, r in runs.items()])})
@@ -225,6 +231,8 @@ def transition(rows, b):
     return {
         "b": b,
         "v_of_mean": crossing(mean_x),
+        "mean_over_seeds": most,
+        "mean_leaves_out": fewer,
         "seeds": spread(found),
         "per_seed": per_seed,
         "x_by_velocity": {f"{v:g}": spread(vals) for v, vals in x.items()},
@@ -523,6 +531,9 @@ def summary_markdown(s):
         lines.append(f"b/R = {t['b']:g}: mean X "
                      + (f"falls below {STICKING_X} at v = {t['v_of_mean']:.3g} m/s" if t["v_of_mean"]
                         else f"does not fall below {STICKING_X} within the runs")
+                     + (f" (the velocities with all {t['mean_over_seeds']} seeds; left out: "
+                        + ", ".join(f"{v:g}" for v in t["mean_leaves_out"]) + " m/s)"
+                        if t["mean_leaves_out"] else "")
                      + (f"; each seed's own crossing {fmt(t['seeds'], 3)} m/s" if crossed else "")
                      + f" (seeds that cross within their runs: {crossed} of {len(t['per_seed'])}).")
         lines += ["", "| v (m/s) | X | N1/2N | filling factor, largest fragment | seeds |", "|---|---|---|---|---|"]

@@ -91,6 +91,23 @@ def main():
     row = next(r for r in reproduction_report.tau_table(rows, run_rows) if r["b"] == 0.0 and r["v_table1"] == 10.0)
     assert row["seeds"] == {"mean": 2.55, "sd": 0.0707, "n": 2}, row
     assert row["per_seed"] == [{"seed": 1, "tau": 2.5}, {"seed": 2, "tau": 2.6}], row
+    # The mean X's crossing takes only the velocities that every seed ran: a
+    # one-seed point between them (another study's) is left out of the means,
+    # not of its seed's own crossing. Closed form: the mean X falls from 0.55
+    # (0.5, 0.6) at 2 m/s to 0.05 (0.0, 0.1) at 8 m/s, so it crosses 0.15
+    # 0.8 of the way in log v: 2 * 4^0.8 m/s; with the 4 m/s point (one
+    # seed, X 0.05) it would cross at 2 * 2^0.8 m/s.
+    def run(v, seed, x):
+        return {"b": "0.8", "v": str(v), "seed": str(seed), "x": str(x), "n1": "100", "n": "150",
+                "filling_factor": "0.3"}
+    rows = [run(2, 1, 0.5), run(2, 2, 0.6), run(4, 1, 0.05), run(8, 1, 0.0), run(8, 2, 0.1),
+            run(16, 1, 0.0), run(16, 2, 0.0)]
+    t = reproduction_report.transition(rows, 0.8)
+    assert abs(t["v_of_mean"] - 2.0 * 4.0 ** 0.8) < 1e-9 and t["mean_over_seeds"] == 2 and t["mean_leaves_out"] == [4.0], t
+    # Seed 1's own crossing uses its 4 m/s run: (0.5 - 0.15) / (0.5 - 0.05) of the way from 2 to 4 in log v.
+    seed1 = next(p["v"] for p in t["per_seed"] if p["seed"] == 1)
+    assert abs(seed1 - 2.0 * 2.0 ** (0.35 / 0.45)) < 1e-9, t
+    assert t["x_by_velocity"]["4"]["n"] == 1, t  # the table keeps the one-seed point
     md = open(os.path.join(root, "summary.md")).read()
     assert "## Maximum compaction, b = 0" in md and "| reproduction-open | 2 | 2 |" in md
     # The run list: every kept run of the four studies (14, the shared jobs in
