@@ -6,7 +6,8 @@ Usage: /usr/bin/python3 scripts/reproduction_report.py [ROOT] [--dustsim PATH] [
 
 ROOT (default docs/reproduction) holds the study folders that
 scripts/export_study.py writes: reproduction-central, reproduction-peripheral,
-reproduction-phase (the periodic box) and reproduction-open (open boundaries).
+reproduction-phase, reproduction-transitions (the periodic box) and
+reproduction-open (open boundaries).
 Any may be missing or hold only some of its runs. Writes into ROOT:
 
   report/       `dustsim report` of the periodic studies together (a job that two
@@ -52,7 +53,7 @@ import tempfile
 
 sys.dont_write_bytecode = True
 
-PERIODIC = ["reproduction-central", "reproduction-peripheral", "reproduction-phase"]
+PERIODIC = ["reproduction-central", "reproduction-peripheral", "reproduction-phase", "reproduction-transitions"]
 OPEN = "reproduction-open"
 FIGURES = ["figure1", "figure7"]  # the picture figures' runs (examples/ringl2012/figure1.toml, figure7.toml)
 SURVIVOR_PURITY = 0.9  # a fragment "is" original cluster c when this share of its grains comes from c
@@ -396,7 +397,7 @@ def kept_results(root, names):
 
 
 def run_list(root):
-    """Every kept run of the four studies, from its results.json: outcome,
+    """Every kept run of the five studies, from its results.json: outcome,
     largest fragments, filling factor, when it settled, its cost and the code
     version that made it."""
     out = []

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """scripts/reproduction_report.py on the tiny committed subset of the
-reproduction (tests/data/reproduction-tiny: the four studies' --quick runs,
+reproduction (tests/data/reproduction-tiny: the five studies' --quick runs,
 2 x 150 grains): the combined report, the headline numbers and their spreads,
 the periodic/open pairs, and the refusal of studies that disagree.
 
@@ -32,11 +32,12 @@ def main():
     s = json.load(open(os.path.join(root, "summary.json")))
     assert [(p["study"], p["finished"], p["jobs"]) for p in s["progress"]] == [
         ("reproduction-central", 4, 4), ("reproduction-peripheral", 4, 4),
-        ("reproduction-phase", 4, 4), ("reproduction-open", 2, 2)], s["progress"]
-    # Phase's b = 0.8 runs at 3 and 40 m/s, seed 1, are peripheral's too: 12 jobs, 10 runs.
+        ("reproduction-phase", 4, 4), ("reproduction-transitions", 4, 4),
+        ("reproduction-open", 2, 2)], s["progress"]
+    # Phase's b = 0.8 runs at 3 and 40 m/s, seed 1, are peripheral's too: 16 jobs, 14 runs.
     with open(os.path.join(root, "report", "runs.csv")) as f:
         runs = f.read().splitlines()[1:]
-    assert len(runs) == 10, len(runs)
+    assert len(runs) == 14, len(runs)
     # Central runs at 3 and 40 m/s, two seeds: maximum compaction at 3 m/s, its
     # spread over the two seeds, the results.json values themselves (to the
     # 6 significant digits of the report's runs.csv).
@@ -55,6 +56,10 @@ def main():
     t08 = s["transitions"][1]
     assert t08["b"] == 0.8 and 3.0 < t08["v_of_mean"] < 40.0, t08
     assert t08["seeds"]["n"] == 2, t08
+    # The transitions study's points between the grid's velocities join the
+    # others' (b = 0 at 18.5 m/s, b = 0.8 at 7 m/s, two seeds each).
+    assert t08["x_by_velocity"]["7"]["n"] == 2 and t08["mean_leaves_out"] == [], t08
+    assert s["transitions"][0]["x_by_velocity"]["18.5"]["n"] == 2, s["transitions"][0]
     # Beside X, the largest fragment's share N1 / 2N of each run, over seeds.
     n1 = [json.load(open(os.path.join(root, "reproduction-peripheral", "jobs", f"b0.8_n150_v3_s{seed}",
                                       "results.json")))["n1"] / 300 for seed in (1, 2)]
@@ -110,10 +115,10 @@ def main():
     assert t["x_by_velocity"]["4"]["n"] == 1, t  # the table keeps the one-seed point
     md = open(os.path.join(root, "summary.md")).read()
     assert "## Maximum compaction, b = 0" in md and "| reproduction-open | 2 | 2 |" in md
-    # The run list: every kept run of the four studies (14, the shared jobs in
+    # The run list: every kept run of the five studies (18, the shared jobs in
     # each of their studies), in (b, v, seed) order, with its results.json values.
     listed = s["runs"]
-    assert len(listed) == 14, len(listed)
+    assert len(listed) == 18, len(listed)
     central = [r["job"] for r in listed if r["study"] == "reproduction-central"]
     assert central == ["b0_n150_v3_s1", "b0_n150_v3_s2", "b0_n150_v40_s1", "b0_n150_v40_s2"], central
     first = next(r for r in listed if r["job"] == "b0_n150_v3_s1")
