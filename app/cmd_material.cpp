@@ -38,7 +38,11 @@ void print_table(const Config& c) {
              d.hertz_contact_time_1ms / c.model.time_step);
   fmt::print("  oscillation period         {:.4g} s = {:.1f} steps\n", d.oscillation_period,
              d.oscillation_period / c.model.time_step);
-  fmt::print("  sound speed, n_c contacts  (1 - 2/n_c) x {:.4g} m/s\n", d.sound_speed_factor);
+  fmt::print("  sound speed v_sound        {:.4g} m/s   (eq. 10, n_c = {:.0f} as the reference's two clusters; "
+             "(1 - 2/n_c) x {:.4g} m/s)\n",
+             sound_speed(m, kReferenceContacts), kReferenceContacts, d.sound_speed_factor);
+  const std::string reading = reference_reading(m);
+  if (!reading.empty()) fmt::print("  reading of the reference   {}   (docs/model.md, \"The reference as run\")\n", reading);
   const double speed = std::max(c.collision.speed, 1.0);
   fmt::print("time step dt                 {:.4g} s   (at most t_c/20 = {:.4g} s at collision.speed {:g} m/s)\n",
              c.model.time_step, max_safe_time_step(m, speed), speed);

@@ -70,6 +70,30 @@ std::vector<std::size_t> grains_by_origin(const CollisionOutcome& o) {
 
 }  // namespace
 
+// The readings from each fragment's size and mean local filling factor:
+// means over grains are size-weighted means over fragments.
+struct FragmentFilling {
+  std::size_t size;
+  double filling_factor;
+};
+FillingFactorReadings filling_readings(const std::vector<FragmentFilling>& fragments, double largest,
+                                       std::size_t grains) {
+  FillingFactorReadings r;
+  r.largest_fragment = largest;
+  double all = 0.0, significant = 0.0;
+  for (const FragmentFilling& f : fragments) {
+    const double grains_phi = static_cast<double>(f.size) * f.filling_factor;
+    all += grains_phi;
+    if (static_cast<double>(f.size) >= kSignificantFragment * static_cast<double>(grains)) {
+      significant += grains_phi;
+      r.significant_grains += f.size;
+    }
+  }
+  if (grains > 0) r.all_grains = all / static_cast<double>(grains);
+  if (r.significant_grains > 0) r.significant_fragments = significant / static_cast<double>(r.significant_grains);
+  return r;
+}
+
 std::size_t origin_count(const Particles& p) {
   std::size_t origins = 2;  // the two clusters, even if one left no grain here
   for (auto o : p.origin) origins = std::max<std::size_t>(origins, o + 1u);
@@ -90,6 +114,7 @@ CollisionOutcome analyze_outcome(const Particles& p, const Box& box, const Conta
 
   const auto members = frags.members();
   double largest_filling = 0.0;  // of the largest fragment here, whatever its size
+  std::vector<FragmentFilling> filling;  // every fragment's, escaped ones included
   for (std::size_t f = 0; f < members.size(); ++f) {
     const auto& m = members[f];
     std::vector<double> phi;
@@ -102,7 +127,12 @@ CollisionOutcome analyze_outcome(const Particles& p, const Box& box, const Conta
       out.large_fragments.push_back(summarize_fragment(p, box, m, origins, &phi));
       if (f == 0) largest_filling = out.large_fragments.back().filling_factor;
     }
-    for (std::size_t k = 0; k < m.size(); ++k) out.local_filling_factor[m[k]] = phi[k];
+    double phi_sum = 0.0;
+    for (std::size_t k = 0; k < m.size(); ++k) {
+      out.local_filling_factor[m[k]] = phi[k];
+      phi_sum += phi[k];
+    }
+    filling.push_back({m.size(), m.empty() ? 0.0 : phi_sum / static_cast<double>(m.size())});
   }
   out.filling_factor = largest_filling;
 
@@ -115,6 +145,7 @@ CollisionOutcome analyze_outcome(const Particles& p, const Box& box, const Conta
     out.escaped_grains += e.summary.size;
     ++out.escaped_fragments;
     if (!largest_escaped || e.summary.size > largest_escaped->summary.size) largest_escaped = &e;
+    filling.push_back({e.summary.size, e.summary.filling_factor});
     if (e.summary.size <= kLargeFragment) {
       ++out.small_fragments;
       for (std::size_t o = 0; o < e.summary.grains_from.size(); ++o) {
@@ -131,6 +162,7 @@ CollisionOutcome analyze_outcome(const Particles& p, const Box& box, const Conta
                    [](const FragmentSummary& a, const FragmentSummary& b) { return a.size > b.size; });
   if (largest_escaped && (frags.sizes.empty() || largest_escaped->summary.size > frags.sizes[0]))
     out.filling_factor = largest_escaped->summary.filling_factor;
+  out.filling_readings = filling_readings(filling, out.filling_factor, out.grains);
 
   out.n1 = out.fragment_sizes.size() > 0 ? out.fragment_sizes[0] : 0;
   out.n2 = out.fragment_sizes.size() > 1 ? out.fragment_sizes[1] : 0;

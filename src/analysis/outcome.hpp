@@ -61,6 +61,19 @@ std::size_t smaller_partner(std::size_t n_a, std::size_t n_b, const std::vector<
 std::optional<PartnerGrowth> partner_growth(std::size_t n_a, std::size_t n_b, std::size_t n1,
                                             const std::vector<std::size_t>& largest_grains_from);
 
+// The reference study's "global filling factor" is a mean of local filling
+// factors over grains it does not name (Ringl et al. 2012, section 4.2); these
+// are three readings of it, each the mean local filling factor (5 R_g spheres,
+// each grain within its own fragment) over a set of grains (docs/collision.md,
+// "Outcome analysis").
+inline constexpr double kSignificantFragment = 0.01;  // the second reading's fragments: >= this fraction of 2N
+struct FillingFactorReadings {
+  double largest_fragment = 0.0;        // the grains of the largest fragment (CollisionOutcome::filling_factor)
+  double significant_fragments = 0.0;   // the grains of every fragment of at least kSignificantFragment 2N grains
+  std::size_t significant_grains = 0;   // how many grains that is
+  double all_grains = 0.0;              // every grain, single grains (phi of one grain alone) included
+};
+
 struct CollisionOutcome {
   std::size_t grains = 0;          // 2N (with the escaped grains)
   std::size_t n1 = 0, n2 = 0;      // the two largest fragments
@@ -68,6 +81,7 @@ struct CollisionOutcome {
   double asymmetry = 0.0;          // X = (N1 - N2) / (2N)
   std::string outcome;             // "sticking" if X > 0.15, else "fragmentation"
   double filling_factor = 0.0;     // mean local filling factor of the largest fragment (any size)
+  FillingFactorReadings filling_readings;  // the three readings of the reference's global phi
   std::vector<std::size_t> fragment_sizes;      // descending
   std::vector<FragmentSummary> large_fragments; // every fragment over kLargeFragment grains
   std::size_t small_fragments = 0;               // fragments of kLargeFragment grains or fewer

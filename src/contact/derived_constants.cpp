@@ -55,7 +55,7 @@ DerivedConstants derive(const Material& mat) {
   // = 2 M sqrt(R_red delta_equ), effective mass m/2.
   const double k_equ = 2.0 * mm * std::sqrt(d.reduced_radius * d.equilibrium_overlap);
   d.oscillation_period = 2.0 * pi * std::sqrt(0.5 * d.grain_mass / k_equ);
-  d.sound_speed_factor = (2.0 * r - d.equilibrium_overlap) * std::sqrt(3.0 * g / (r * r * r * mat.density));
+  d.sound_speed_factor = (2.0 * r - d.equilibrium_overlap) * std::sqrt(6.0 * g / (r * r * r * mat.density));
   return d;
 }
 

@@ -24,7 +24,7 @@ struct DerivedConstants {
   std::array<double, 2> v_plast;  // 3.19 (2^5 J^5 R_red^3 / (M^4 m))^(1/2) [m/s]
   double hertz_contact_time_1ms;  // elastic Hertz contact duration at 1 m/s [s]
   double oscillation_period;      // period of small normal oscillations about delta_equ [s]
-  double sound_speed_factor;      // (2R - delta_equ) sqrt(3 gamma / (R^3 rho)) [m/s]: v_sound = (1 - 2/n_c)
+  double sound_speed_factor;      // (2R - delta_equ) sqrt(6 gamma / (R^3 rho)) [m/s]: v_sound = (1 - 2/n_c)
                                   // times this, n_c the contacts in the two clusters (Paszun & Dominik 2008)
 };
 
@@ -35,10 +35,14 @@ DerivedConstants derive(const Material& mat);
 // k = 4/3 M sqrt(R_red), m_eff = m/2 (Landau & Lifshitz; Johnson, Contact Mechanics).
 double hertz_contact_time(const Material& mat, double relative_speed);
 
-// Granular sound speed v_sound = (1 - 2/n_c) (2 R - delta_equ) sqrt(3 gamma / (R^3 rho)),
-// n_c the number of contacts in the two clusters (Paszun & Dominik 2008),
-// with 3 gamma under the root (the reference paper prints 6 gamma but its value,
-// 19.86 m/s, follows from 3 gamma).
+// Granular sound speed v_sound = (1 - 2/n_c) (2 R - delta_equ) sqrt(6 gamma / (R^3 rho)),
+// n_c the number of contacts in the two clusters (Paszun & Dominik 2008), as
+// Ringl et al. (2012) print it (eq. 10): 19.86 m/s at gamma = 0.025 with their
+// n_c = 2 x 7475 (docs/model.md, "Derived constants").
 double sound_speed(const Material& mat, double contacts);
+
+// n_c of the reference study's two clusters of 7200 grains: 2 x 7475
+// (Ringl et al. 2012, section 2), the n_c of its printed v_sound.
+inline constexpr double kReferenceContacts = 2 * 7475.0;
 
 }  // namespace dustsim

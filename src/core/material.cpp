@@ -28,6 +28,33 @@ Material ice() {
   return m;
 }
 
+Material silica_printed() {
+  Material m;
+  m.name = "silica-printed";
+  m.surface_energy = 0.05;  // gamma [J/m^2], as Ringl et al. (2012) print it
+  return m;
+}
+
+namespace {
+
+// Every value but the name and gamma equal: a and b are one silica reading
+// apart at most.
+bool same_but_adhesion(const Material& a, const Material& b) {
+  return a.grain_radius == b.grain_radius && a.grain_radius_spread == b.grain_radius_spread &&
+         a.density == b.density && a.youngs_modulus == b.youngs_modulus && a.poisson_ratio == b.poisson_ratio &&
+         a.damping_time == b.damping_time && a.rolling_yield_distance == b.rolling_yield_distance;
+}
+
+}  // namespace
+
+std::string reference_reading(const Material& material) {
+  const Material run = silica(), printed = silica_printed();
+  if (!same_but_adhesion(material, run)) return "";
+  if (material.surface_energy == run.surface_energy) return "as run";
+  if (material.surface_energy == printed.surface_energy) return "as printed";
+  return "";
+}
+
 namespace {
 
 // The presets, each with the element symbol its grains get in snapshots (a
@@ -37,6 +64,7 @@ namespace {
 // 208 steps (silica: 93), an oscillation about delta_equ 227 (silica: 197).
 constexpr MaterialPreset kPresets[] = {
     {"silica", "Si", silica, kSilicaTimeStep},
+    {"silica-printed", "Si", silica_printed, kSilicaTimeStep},
     {"ice", "O", ice, 5e-12},
 };
 

@@ -27,7 +27,10 @@ struct Material {
   double density = 2000.0;             // rho [kg/m^3]
   double youngs_modulus = 54e9;        // Y [Pa]
   double poisson_ratio = 0.17;         // nu [-]
-  double surface_energy = 0.05;        // gamma [J/m^2] (twice SiO2's surface energy)
+  // gamma [J/m^2]: SiO2's surface energy, the value the reference study's runs
+  // imply (its measured v_frag, E_break and delta_equ; docs/model.md, "The
+  // reference as run"); its text prints 0.05, preset "silica-printed".
+  double surface_energy = 0.025;
   double damping_time = 0.5e-9;        // A, viscoelastic normal dissipation [s]
   double rolling_yield_distance = 1e-10;  // xi [m]
 
@@ -75,7 +78,18 @@ struct ModelSettings {
 // command or experiment) does not run the jkr-dt law yet.
 void require_ringl2012(const ModelSettings& settings, const std::string& what);
 
+// Silica as the reference study ran it (the default): gamma = 0.025 J/m^2.
 inline Material silica() { return Material{}; }
+
+// Silica as the reference study prints it: gamma = 0.05 J/m^2, "twice the
+// surface energy" (Ringl et al. 2012, section 2), everything else as silica().
+Material silica_printed();
+
+// Which reading of the reference study a material is (docs/model.md, "The
+// reference as run"), told from its values, not its name: "as run" for
+// silica() (gamma = 0.025), "as printed" for silica_printed() (0.05), "" for
+// any other material. Kept results are labelled by this.
+std::string reference_reading(const Material& material);
 
 // Water ice: 0.1 um grains with the parameters of Wada et al. (2007, 2009) and a
 // damping time that gives silica's restitution law (docs/model.md, "Materials").

@@ -50,6 +50,17 @@ nlohmann::json setup_json(const CollisionSetup& setup, const CollisionSpec& spec
             {"rotation", setup.seeds.rotation}}}};
 }
 
+// The granular sound speed (docs/model.md, eq. 10 of Ringl et al. 2012) with
+// n_c the two clusters' own contacts, and with the reference's 2 x 7475.
+nlohmann::json sound_speed_json(const Material& material, const nlohmann::json& clusters) {
+  double contacts = 0;
+  for (const auto& c : clusters) contacts += c["contacts"].get<double>();
+  return {{"contacts", contacts},
+          {"value", contacts > 2 ? nlohmann::json(sound_speed(material, contacts)) : nlohmann::json(nullptr)},
+          {"reference_contacts", kReferenceContacts},
+          {"reference_value", sound_speed(material, kReferenceContacts)}};
+}
+
 // The settle test's settings for this run: the thresholds of config.run, the
 // contact law's cheapest irreversible event min(E_roll, E_break), a margin of
 // two grain radii, and whether the box has periodic images.
@@ -242,6 +253,9 @@ nlohmann::json run_collision_job(const Config& given, const JobOptions& options)
   result["time"] = sim.time();
   add_settle_results(result, settle, schedule, ctx, end_step);
   result["contact_law"] = config.model.contact;
+  const std::string reading = reference_reading(config.material);
+  result["material_reading"] = reading.empty() ? nlohmann::json(nullptr) : nlohmann::json(reading);
+  result["v_sound"] = sound_speed_json(config.material, result["clusters"]);
   if (sim.books_losses()) result["dissipated"] = to_json(sim.dissipated());
   result["resumed_from_step"] = resumed.step;
   if (options.resume) result["resumed_from_code"] = resumed.code;

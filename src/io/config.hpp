@@ -41,11 +41,16 @@ struct RunSpec {
 
 // How a study's report presents its results.
 struct ReportSpec {
-  // The velocity unit of every v / v_frag axis and table [m/s]: the reference
-  // study's v_frag = 0.17 m/s (Ringl et al. 2012: 5 m/s = 29 v_frag). The
-  // measured dimer break-up speed is printed beside it.
-  double v_frag = 0.17;
+  // The velocity unit of every v / v_frag axis and table [m/s]; 0, the
+  // default: the relative dimer break-up speed measured for the study's
+  // material (0.1717 m/s for silica, the reference's v_frag = 0.17 m/s, which
+  // is printed beside it: Ringl et al. 2012, 5 m/s = 29 v_frag).
+  double v_frag = 0.0;
 };
+
+// The reference study's velocity unit, v_frag = 0.17 m/s (Ringl et al. 2012,
+// section 2), printed beside a report's measured unit.
+inline constexpr double kReferenceVfrag = 0.17;
 
 struct Config {
   Material material;

@@ -98,7 +98,7 @@ void add_material_keys(std::vector<ConfigKey>& t) {
   t.push_back(real("material.poisson_ratio", "", "", between(0, 0.5, false, true), "Poisson's ratio nu",
                    [](Config& c) -> double& { return c.material.poisson_ratio; }));
   t.push_back(real("material.surface_energy", "", "J/m^2", at_least(0),
-                   "surface energy parameter gamma (twice SiO2's for silica): f_adh = 4 pi R_red gamma",
+                   "surface energy parameter gamma (silica: SiO2's 0.025, as the reference ran; silica-printed: 0.05): f_adh = 4 pi R_red gamma",
                    [](Config& c) -> double& { return c.material.surface_energy; }));
   t.push_back(real("material.damping_time", "", "s", at_least(0), "viscoelastic normal damping time A",
                    [](Config& c) -> double& { return c.material.damping_time; }));
@@ -250,8 +250,9 @@ void add_run_keys(std::vector<ConfigKey>& t) {
 
 // [report]: `dustsim report` (docs/sweeps.md).
 void add_report_keys(std::vector<ConfigKey>& t) {
-  t.push_back(real("report.v_frag", "", "m/s", above(0),
-                   "velocity unit of every v / v_frag: the reference study's 0.17 m/s",
+  t.push_back(real("report.v_frag", "", "m/s", at_least(0),
+                   "velocity unit of every v / v_frag; 0: the dimer break-up speed measured for the material "
+                   "(0.1717 m/s for silica; the reference's 0.17 m/s is printed beside it)",
                    [](Config& c) -> double& { return c.report.v_frag; }));
 }
 

@@ -29,7 +29,10 @@ nlohmann::json derived_json(const Material& m, const ModelSettings& s) {
           {"oscillation_period", d.oscillation_period},
           {"steps_per_oscillation", d.oscillation_period / s.time_step},
           {"steps_per_contact_1ms", d.hertz_contact_time_1ms / s.time_step},
-          {"sound_speed_factor", d.sound_speed_factor}};
+          {"sound_speed_factor", d.sound_speed_factor},
+          {"sound_speed_reference_contacts", kReferenceContacts},
+          {"sound_speed", sound_speed(m, kReferenceContacts)},
+          {"reference_reading", reference_reading(m).empty() ? nlohmann::json(nullptr) : nlohmann::json(reference_reading(m))}};
 }
 
 nlohmann::json to_json(const ClusterStructure& s) {
@@ -111,6 +114,12 @@ nlohmann::json to_json(const CollisionOutcome& o) {
           {"x", o.asymmetry},
           {"outcome", o.outcome},
           {"filling_factor", o.filling_factor},
+          {"filling_factor_readings",
+           {{"largest_fragment", o.filling_readings.largest_fragment},
+            {"significant_fragments", o.filling_readings.significant_fragments},
+            {"significant_fragment_grains", o.filling_readings.significant_grains},
+            {"significant_fragment_fraction", kSignificantFragment},
+            {"all_grains", o.filling_readings.all_grains}}},
           {"fragment_count", o.fragment_sizes.size()},
           {"fragment_sizes", o.fragment_sizes},
           {"contacts", o.contacts},

@@ -169,7 +169,13 @@ nlohmann::json constants_json(const std::vector<StudyRun>& runs, const Material&
                               const FragmentationVelocity& dimer, double v_unit) {
   const DerivedConstants d = derive(material);
   nlohmann::json constants = {{"v_frag", v_unit},
-                              {"v_frag_source", "report.v_frag: the unit of every v / v_frag"},
+                              {"v_frag_source", v_unit == dimer.relative
+                                                    ? "the measured relative v_frag of the dimer (report.v_frag = 0)"
+                                                    : "report.v_frag"},
+                              {"v_frag_reference", kReferenceVfrag},
+                              {"material_reading", reference_reading(material).empty()
+                                                       ? nlohmann::json(nullptr)
+                                                       : nlohmann::json(reference_reading(material))},
                               {"v_frag_dimer_relative", dimer.relative},
                               {"v_frag_dimer_per_grain", dimer.per_grain},
                               {"e_break", dimer.break_energy},
@@ -213,10 +219,14 @@ nlohmann::json constants_json(const std::vector<StudyRun>& runs, const Material&
 std::string summary_md(const std::string& title, std::size_t finished, std::size_t jobs,
                        const nlohmann::json& constants, const std::map<Point, PointStats>& stats) {
   std::string md = fmt::format("# Study {}\n\n{} of {} jobs finished.\n\n", title, finished, jobs);
-  md += fmt::format("Velocities in units of v_frag = {:.4g} m/s (report.v_frag; the reference study's unit). "
+  if (constants["material_reading"].is_string())
+    md += fmt::format("Material: the reference study's silica {} (docs/model.md, \"The reference as run\").\n\n",
+                      constants["material_reading"].get<std::string>());
+  md += fmt::format("Velocities in units of v_frag = {:.4g} m/s ({}; the reference's unit: {:g} m/s). "
                     "This law's dimer break-up speed: {:.4g} m/s relative, {:.4g} m/s per grain "
                     "(E_break = {:.4g} J); Dominik & Tielens K = {:.4g}\n\n",
-                    constants["v_frag"].get<double>(), constants["v_frag_dimer_relative"].get<double>(),
+                    constants["v_frag"].get<double>(), constants["v_frag_source"].get<std::string>(),
+                    kReferenceVfrag, constants["v_frag_dimer_relative"].get<double>(),
                     constants["v_frag_dimer_per_grain"].get<double>(), constants["e_break"].get<double>(),
                     constants["dominik_tielens_k"].get<double>());
   md += "| N | contacts n_c | v_sound (m/s) | initial phi | v at 5 E_roll | v at n_c E_roll | v at 10 n_c E_break |\n"
@@ -240,7 +250,7 @@ void write_tables(const std::vector<StudyRun>& runs, const Config& base, const F
                   const fs::path& out, const std::string& title, std::size_t jobs) {
   fs::create_directories(out);
   const auto path = [&](const char* name) { return (out / name).string(); };
-  const double v_unit = base.report.v_frag;
+  const double v_unit = base.report.v_frag > 0 ? base.report.v_frag : dimer.relative;
 
   Groups groups;
   std::size_t max_size = 1;

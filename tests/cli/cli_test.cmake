@@ -31,14 +31,14 @@ if(vp LESS 2)
 endif()
 # CMake has no floating point; compare via scaled strings with math on integers.
 math(EXPR ok_d "0")
-if(d MATCHES "^4\\.7[3-9]|^4\\.8[0-2]")
+if(d MATCHES "^2\\.9[89]|^3\\.0[0-4]")
   set(ok_d 1)
 endif()
 if(NOT ok_d OR NOT d MATCHES "e-10$")
-  message(FATAL_ERROR "equilibrium_overlap ${d} not within 1 % of 4.78e-10")
+  message(FATAL_ERROR "equilibrium_overlap ${d} not within 1 % of 3.011e-10")
 endif()
-if(NOT f MATCHES "^2\\.3[6-9].*e-07$|^2\\.4[01].*e-07$")
-  message(FATAL_ERROR "adhesion_force ${f} not within 1 % of 2.388e-7")
+if(NOT f MATCHES "^1\\.18.*e-07$|^1\\.19.*e-07$|^1\\.20.*e-07$")
+  message(FATAL_ERROR "adhesion_force ${f} not within 1 % of 1.194e-7")
 endif()
 
 # pair --json: restitution in [0.66, 0.71].
@@ -80,10 +80,10 @@ if(NOT e MATCHES "^0\\.6[89]")
 endif()
 # Under the jkr-dt law `material` measures the restitution with JKR adhesion
 # (the law cannot run without it) and reports the law's own constants:
-# silica's pull-off force 3 pi gamma R_red = 1.791e-7 N, e(1 m/s) = 0.360
-# (docs/model.md, "The jkr-dt law", "Measured").
+# silica-printed's (gamma = 0.05) pull-off force 3 pi gamma R_red = 1.791e-7 N,
+# e(1 m/s) = 0.360 (docs/model.md, "The jkr-dt law", "Measured").
 run_dustsim(0 "pull-off force F_c" material --set model.contact=jkr-dt)
-run_dustsim(0 "\"restitution_1ms_with_adhesion\": true" material --set model.contact=jkr-dt --json)
+run_dustsim(0 "\"restitution_1ms_with_adhesion\": true" material --preset silica-printed --set model.contact=jkr-dt --json)
 string(JSON fc GET "${LAST_OUTPUT}" jkr pull_off_force)
 string(JSON e GET "${LAST_OUTPUT}" restitution_1ms)
 if(NOT fc MATCHES "^1\\.79[0-9]*e-07$" OR NOT e MATCHES "^0\\.36")

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "analysis/outcome.hpp"
+#include "contact/derived_constants.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "experiments/collision_job.hpp"
@@ -218,9 +219,11 @@ TEST(CollisionSetup, OpenBoxTooSmallIsEnlargedToTheRoomNeeded) {
     EXPECT_TRUE(s.particles.position[i] == same.particles.position[i]) << i;
 }
 
+// At 1 m/s these clusters first touch near 3 us (their gap depends on their
+// shape, which depends on delta_equ); by 8 us they have merged.
 TEST(Collision, SlowCentralCollisionSticks) {
   const CollisionSetup s = set_up_collision(silica(), small(1.0));
-  const Simulation sim = simulate(s, 3e-6);
+  const Simulation sim = simulate(s, 8e-6);
   const CollisionOutcome o = analyze_outcome(sim.particles(), sim.box(), sim.contact_pairs());
   EXPECT_GT(o.asymmetry, kStickingThreshold);
   EXPECT_EQ(o.outcome, "sticking");
@@ -299,6 +302,38 @@ TEST(CollisionJob, UnequalPartnersReportTheirGrowth) {
   EXPECT_DOUBLE_EQ(g.at("transfer_fraction").get<double>(), static_cast<double>(from.at(1)) / 100.0);
   EXPECT_EQ(r.at("clusters").at(1).at("n"), 100);
   EXPECT_EQ(r.at("box").at("enlarged"), false);
+}
+
+// results.json labels the material's reading of the reference by its values
+// and gives v_sound (eq. 10) for the run's own clusters and for the
+// reference's n_c = 2 x 7475, and the three filling-factor readings.
+TEST(CollisionJob, ResultsCarryTheReadingTheSoundSpeedAndTheFillingReadings) {
+  for (const char* preset : {"silica", "silica-printed", "ice"}) {
+    Config c;
+    c.collision = small(5.0, 60);
+    c.collision.filling_factor = 0.15;
+    c.collision.duration = 5e-8;
+    c.run.stop_when_settled = false;
+    c.material = material_preset(preset);
+    c.model.time_step = preset_time_step(preset);
+    if (std::string(preset) == "ice") c.collision.cluster_radius = 0;
+    c.output.pictures = false;
+    c.output.dumps = false;
+    const test::ScratchDir scratch(std::string("job-reading-") + preset);
+    const nlohmann::json r = run_collision_job(c, {scratch.path(), false, {}});
+    const std::string reading = reference_reading(c.material);
+    EXPECT_EQ(r.at("material_reading"), reading.empty() ? nlohmann::json(nullptr) : nlohmann::json(reading)) << preset;
+    const double nc = r.at("clusters").at(0).at("contacts").get<double>() + r.at("clusters").at(1).at("contacts").get<double>();
+    const nlohmann::json& vs = r.at("v_sound");
+    EXPECT_EQ(vs.at("contacts").get<double>(), nc);
+    EXPECT_DOUBLE_EQ(vs.at("value").get<double>(), (1 - 2 / nc) * derive(c.material).sound_speed_factor);
+    EXPECT_DOUBLE_EQ(vs.at("reference_value").get<double>(), sound_speed(c.material, 2 * 7475.0));
+    const nlohmann::json& f = r.at("filling_factor_readings");
+    EXPECT_DOUBLE_EQ(f.at("largest_fragment").get<double>(), r.at("filling_factor").get<double>());
+    EXPECT_GT(f.at("all_grains").get<double>(), 0.0);
+    EXPECT_EQ(f.at("significant_fragment_fraction"), 0.01);
+  }
+  EXPECT_NEAR(sound_speed(silica(), 2 * 7475.0), 19.86, 0.005);  // the reference's printed value
 }
 
 // A collision job of `spec` in an open box, without pictures or dumps.

@@ -31,11 +31,11 @@ ModelSettings jkr_settings(bool damping = true, bool friction = true) {
   return s;
 }
 
-// Two silica grains on the x axis, centres `distance` apart, with velocities
+// Two silica grains (gamma = 0.05 J/m^2) on the x axis, centres `distance` apart, with velocities
 // and spins given; skin 0.1 R_g.
 Simulation pair_run(double distance, const Vec3& v0, const Vec3& v1, const ModelSettings& s, int threads = 1,
                     const Vec3& w0 = {}, const Vec3& w1 = {}, double skin_fraction = 0.1) {
-  const Material m = silica();
+  const Material m = silica_printed();
   Particles p;
   p.add(kCentre - Vec3{distance / 2, 0, 0}, v0, m.grain_radius, m.density, 0, w0);
   p.add(kCentre + Vec3{distance / 2, 0, 0}, v1, m.grain_radius, m.density, 1, w1);
@@ -51,7 +51,7 @@ double overlap_of(const Simulation& sim) {
   return p.radius[0] + p.radius[1] - norm(sim.box().minimum_image(p.position[0] - p.position[1]));
 }
 
-const Material kSilica = silica();
+const Material kSilica = silica_printed();  // gamma = 0.05 J/m^2, the values quoted below
 const jkr::Scales kScales = like_grain_scales(kSilica);
 const double kR = kSilica.grain_radius;
 const double kMass = derive(kSilica).grain_mass;

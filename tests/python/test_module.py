@@ -50,7 +50,7 @@ def test_material():
     check(m == {**ref, "code": m["code"]}, "material('silica') is `dustsim material --json`")
     check(abs(m["rolling_energy"] - ref["rolling_energy"]) == 0 and m["material"]["preset"] == "silica",
           "material constants: rolling energy and preset")
-    changed = dustsim.material("silica", set="material.surface_energy=0.1")
+    changed = dustsim.material("silica", set="material.surface_energy=0.05")
     check(abs(changed["adhesion_force"] / m["adhesion_force"] - 2.0) < 1e-12,
           "set= overrides a key: f_adh = 4 pi gamma R_red doubles with gamma")
     ice = dustsim.material("ice")
@@ -133,7 +133,9 @@ def test_gil_released():
 
 
 def test_interrupt_and_resume():
-    cfg = {**SMALL, "collision": {**SMALL["collision"], "duration": 2e-5},
+    # About 3 s of running (1 s per 2e-5 s on the development machine): the
+    # signal at 1 s comes mid-run.
+    cfg = {**SMALL, "collision": {**SMALL["collision"], "duration": 6e-5},
            "output": {"thermo_every": 2000, "pictures": False, "checkpoint_every": 0}}
     out = WORK / "interrupted"
     timer = threading.Timer(1.0, lambda: os.kill(os.getpid(), signal.SIGINT))

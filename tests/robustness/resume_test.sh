@@ -110,9 +110,9 @@ cmp -s <(cut -d, -f1-9 "$work/ref-1/timeseries.csv") "$term/timeseries.csv" ||
   fail "SIGTERM (unbooked): time series differs from ref-1's first nine columns"
 grep -q '"resumed_from_step": [1-9]' "$term/results.json" || fail "$term: results.json does not record the resume"
 
-# Open boundaries and the settle test: the run settles at about 1e-5 s (step
-# ~208,000) after ~50 fragments escaped; kill it once the settle log passes
-# step 172,000 (a check every 4000 steps: inside the window that ends in the verdict).
+# Open boundaries and the settle test: the run settles at 8.2e-6 s (step
+# 164,000) after 26 fragments escaped; kill it once the settle log passes
+# step 140,000 (a check every 4000 steps: inside the window that ends in the verdict).
 open=(--set n=150 --set phi=0.17 --set v=40 --set box=2e-4 --set boundary=open --set t_end=2e-5
       --set run.settle_window=2e-6 --set threads=1 --set output.checkpoint_every=4000 --set output.pictures=false
       --set output.dumps=false --quiet)
@@ -123,7 +123,7 @@ open_killed="$work/open-killed"
 "$dustsim" collide "${open[@]}" --out "$open_killed" > /dev/null &
 pid=$!
 for _ in $(seq 1 2000); do
-  [ -s "$open_killed/settle.csv" ] && [ "$(wc -l < "$open_killed/settle.csv")" -ge 44 ] && break
+  [ -s "$open_killed/settle.csv" ] && [ "$(wc -l < "$open_killed/settle.csv")" -ge 36 ] && break
   sleep 0.005
 done
 kill -9 "$pid" 2>/dev/null || true

@@ -162,6 +162,55 @@ TEST(Outcome, LargeFragmentGetsTemperatureAndMixing) {
   EXPECT_EQ(out.outcome, "sticking");  // X = (12 - 0) / 12 = 1
 }
 
+// The three readings of the reference's global filling factor, by closed
+// form. Local filling factors count grain centres within 5 R (each grain
+// counts itself), so in a straight chain of n >= 5 grains spaced 1.99 R the
+// grains see 5 centres, the two ends 3 and the two next to them 4: a mean of
+// (5 n - 6) / (125 n). A 3-chain: 3 each; a pair: 2 each; a single grain: 1.
+// 200 + 3 + 2 + 48 x 1 = 253 grains: the 3-chain is at least 1 % of them
+// (2.53 grains), the pair is not.
+TEST(Outcome, FillingFactorReadingsAreMeansOverTheirGrains) {
+  const Box box{1e-3};
+  std::vector<Vec3> at;
+  std::vector<int> origin;
+  const Vec3 o{1e-4, 1e-4, 1e-4};
+  add_chain(at, origin, o, 200, 100);
+  add_chain(at, origin, o + Vec3{0, 20 * R, 0}, 3, 3);
+  add_chain(at, origin, o + Vec3{0, 40 * R, 0}, 2, 0);
+  for (int k = 0; k < 48; ++k) {
+    at.push_back(o + Vec3{k * 12 * R, 0, 60 * R});
+    origin.push_back(k % 2);
+  }
+  const Particles p = grains(at, origin);
+  const CollisionOutcome out = analyze_outcome(p, box, find_contacts(p, box));
+  ASSERT_EQ(out.grains, 253u);
+  const FillingFactorReadings& r = out.filling_readings;
+  EXPECT_NEAR(r.largest_fragment, 994.0 / 125.0 / 200.0, 1e-12);
+  EXPECT_DOUBLE_EQ(r.largest_fragment, out.filling_factor);
+  EXPECT_EQ(r.significant_grains, 203u);
+  EXPECT_NEAR(r.significant_fragments, (994.0 + 9.0) / 125.0 / 203.0, 1e-12);
+  EXPECT_NEAR(r.all_grains, (994.0 + 9.0 + 4.0 + 48.0) / 125.0 / 253.0, 1e-12);
+}
+
+// Fragments that left an open box count in every reading with their size and
+// their filling factor when they left.
+TEST(Outcome, FillingFactorReadingsCountEscapedFragments) {
+  std::vector<Vec3> at;
+  std::vector<int> origin;
+  add_chain(at, origin, {5e-5, 5e-5, 5e-5}, 12, 6);  // (60 - 6) / 125 / 12
+  const Particles p = grains(at, origin);
+  EscapedFragment e;
+  e.summary.size = 88;
+  e.summary.grains_from = {44, 44};
+  e.summary.filling_factor = 0.3;
+  const CollisionOutcome out = analyze_outcome(p, kBox, find_contacts(p, kBox), {e});
+  const double chain = 54.0 / 125.0 / 12.0;
+  EXPECT_DOUBLE_EQ(out.filling_readings.largest_fragment, 0.3);  // the escaped fragment is the largest
+  EXPECT_EQ(out.filling_readings.significant_grains, 100u);
+  EXPECT_NEAR(out.filling_readings.all_grains, (12 * chain + 88 * 0.3) / 100.0, 1e-12);
+  EXPECT_NEAR(out.filling_readings.significant_fragments, (12 * chain + 88 * 0.3) / 100.0, 1e-12);
+}
+
 // Partners' growth (docs/collision.md, "Unequal partners"): N1 / N_larger,
 // e = (N1 - N_larger) / N_smaller (Wada et al. 2013) and the smaller's grains in the largest fragment.
 TEST(PartnerGrowth, ClosedFormsForUnequalPartners) {

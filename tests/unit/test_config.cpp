@@ -106,7 +106,7 @@ TEST(Config, WrongTypesAndRangesNameTheKey) {
   EXPECT_NE(error_of("", {"dt=-1"}).find("model.time_step = -1"), std::string::npos);
   EXPECT_NE(error_of("", {"model.adhesion=3"}).find("must be true or false"), std::string::npos);
   EXPECT_NE(error_of("", {"material.preset=basalt"})
-                .find("material.preset = \"basalt\": must be \"silica\" or \"ice\""),
+                .find("material.preset = \"basalt\": must be \"silica\", \"silica-printed\" or \"ice\""),
             std::string::npos);
   EXPECT_NE(error_of("", {"nonsense"}).find("expected key=value"), std::string::npos);
   EXPECT_NE(error_of("", {"material.density=[1,"}).find("not a valid TOML value"), std::string::npos);
@@ -182,11 +182,12 @@ TEST(Config, CollisionAliases) {
   EXPECT_NE(error_of("", {"b=2.2"}).find("collision.impact_parameter = 2.2: must be in [0, 2)"), std::string::npos);
   EXPECT_NE(error_of("", {"radius=-1e-6"}).find("collision.cluster_radius = -1e-06"), std::string::npos);
   EXPECT_NE(error_of("", {"rotation_seed=-2"}).find("collision.rotation_seed = -2"), std::string::npos);
-  EXPECT_NE(error_of("", {"report.v_frag=0"}).find("report.v_frag = 0"), std::string::npos);
+  EXPECT_NE(error_of("", {"report.v_frag=-0.1"}).find("report.v_frag = -0.1"), std::string::npos);
   EXPECT_NE(error_of("", {"output.picture_frame=box"}).find("output.picture_frame = \"box\""), std::string::npos);
   EXPECT_EQ(from_string("", {"radius=3e-5", "rotation_seed=4"}).collision.rotation_seed, 4u);
   EXPECT_DOUBLE_EQ(from_string("", {"radius=3e-5"}).collision.cluster_radius, 3e-5);
-  EXPECT_DOUBLE_EQ(from_string("", {}).report.v_frag, 0.17);  // the reference study's unit
+  EXPECT_DOUBLE_EQ(from_string("", {}).report.v_frag, 0.0);  // the material's measured v_frag
+  EXPECT_DOUBLE_EQ(from_string("", {"report.v_frag=0.17"}).report.v_frag, 0.17);  // the reference's unit
   EXPECT_NE(error_of("", {"phi=0.9"}).find("collision.filling_factor = 0.9"), std::string::npos);
   EXPECT_NE(error_of("", {"n=0"}).find("collision.grains = 0"), std::string::npos);
   EXPECT_NE(error_of("", {"threads=-1"}).find("engine.threads = -1"), std::string::npos);

@@ -16,7 +16,7 @@ namespace {
 
 using std::numbers::pi;
 
-const Material kSilica = silica();
+const Material kSilica = silica_printed();  // gamma = 0.05 J/m^2, the values quoted below
 const double kR = kSilica.grain_radius;      // R_i = R_j [m]
 const double kRed = kR / 2.0;                // R_red [m]
 const double kXiCrit = 8e-10;                // Wada et al.'s critical rolling displacement [m]

@@ -15,7 +15,7 @@ namespace {
 using std::numbers::pi;
 
 // Two like silica grains of the silica preset: R_red = R_g / 2, E* = Y / (2 (1 - nu^2)).
-const Material kSilica = silica();
+const Material kSilica = silica_printed();  // gamma = 0.05 J/m^2, the values quoted below
 const double kReducedRadius = kSilica.grain_radius / 2.0;
 const jkr::Scales kScales = jkr::Scales::of(kReducedRadius, kSilica.reduced_modulus(), kSilica.surface_energy);
 

@@ -21,6 +21,9 @@ void expect_rel(double value, double expected, double rel = 2e-3) {
   EXPECT_NEAR(value, expected, std::abs(expected) * rel) << "expected " << expected;
 }
 
+// The default silica, the reference study as run (gamma = 0.025 J/m^2):
+// delta_equ is its printed 3.0e-10 m (eq. 11) and v_sound its printed
+// 19.86 m/s (eq. 10 with 6 gamma, n_c = 2 x 7475).
 TEST(Material, SilicaDerivedConstantsMatchTheQuotedValues) {
   const DerivedConstants d = derive(silica());
   expect_rel(d.grain_mass, 3.678e-15);
@@ -28,11 +31,42 @@ TEST(Material, SilicaDerivedConstantsMatchTheQuotedValues) {
   expect_rel(d.reduced_radius, 0.38e-6);
   expect_rel(d.reduced_modulus, 27.80e9);
   expect_rel(d.shear_modulus, 23.08e9);
+  expect_rel(d.adhesion_force, 1.194e-7);
+  expect_rel(d.equilibrium_overlap, 3.011e-10, 2e-3);
+  EXPECT_NEAR(d.equilibrium_overlap, 3.0e-10, 0.1e-10);  // the reference's printed value, to its digits
+  expect_rel(d.rolling_energy, 5.626e-17);
+  expect_rel(d.rolling_torque_cap, 2 * 1.194e-7 * 1e-10);
+  expect_rel(sound_speed(silica(), kReferenceContacts), 19.86);
+}
+
+// The reference as printed (gamma = 0.05 J/m^2): its E_roll = 1.125e-16 J
+// (eq. 14) is this reading's; delta_equ and v_sound are not its printed ones.
+TEST(Material, SilicaPrintedDerivedConstantsMatchTheQuotedValues) {
+  const Material m = silica_printed();
+  const DerivedConstants d = derive(m);
+  EXPECT_EQ(m.surface_energy, 0.05);
   expect_rel(d.adhesion_force, 2.388e-7);
   expect_rel(d.equilibrium_overlap, 4.78e-10, 2e-3);
   expect_rel(d.rolling_energy, 1.125e-16);
   expect_rel(d.rolling_torque_cap, 2 * 2.388e-7 * 1e-10);
-  expect_rel(d.sound_speed_factor, 19.86);
+  expect_rel(sound_speed(m, kReferenceContacts), 28.08);
+  EXPECT_EQ(preset_time_step("silica-printed"), preset_time_step("silica"));
+}
+
+// Runs are labelled by their material's values, not its name.
+TEST(Material, ReferenceReadingFollowsTheValues) {
+  EXPECT_EQ(reference_reading(silica()), "as run");
+  EXPECT_EQ(reference_reading(silica_printed()), "as printed");
+  Material renamed = silica_printed();
+  renamed.name = "silica";  // a kept run of the old default: gamma 0.05 under the name silica
+  EXPECT_EQ(reference_reading(renamed), "as printed");
+  Material other = silica();
+  other.surface_energy = 0.03;
+  EXPECT_EQ(reference_reading(other), "");
+  Material stiffer = silica();
+  stiffer.youngs_modulus = 108e9;
+  EXPECT_EQ(reference_reading(stiffer), "");
+  EXPECT_EQ(reference_reading(ice()), "");
 }
 
 TEST(Material, EquilibriumOverlapBalancesAdhesion) {
@@ -108,7 +142,7 @@ TEST(Material, IceDerivedConstantsMatchClosedForms) {
   expect_rel(d.rolling_energy, 2.36871e-16, rel);       // 6 pi^2 xi gamma R_red
   expect_rel(d.hertz_contact_time_1ms, 1.04088e-9, rel);  // 2.9432 (5 m v^2 / (8 k))^(2/5) / v
   expect_rel(d.oscillation_period, 1.13621e-9, rel);    // 2 pi sqrt((m/2) / (2 M sqrt(R_red delta_equ)))
-  expect_rel(d.sound_speed_factor, 108.739, rel);       // (2R - delta_equ) sqrt(3 gamma / (R^3 rho))
+  expect_rel(d.sound_speed_factor, 153.779, rel);       // (2R - delta_equ) sqrt(6 gamma / (R^3 rho))
 }
 
 TEST(Material, IceDampingTimeKeepsSilicasRestitutionLaw) {
@@ -137,9 +171,11 @@ TEST(Material, EachPresetsTimeStepResolvesItsContacts) {
 
 TEST(Material, PresetTableListsSilicaFirst) {
   const std::vector<std::string> names = material_preset_names();
-  ASSERT_EQ(names.size(), 2u);
+  ASSERT_EQ(names.size(), 3u);
   EXPECT_EQ(names[0], "silica");  // the defaults
-  EXPECT_EQ(names[1], "ice");
+  EXPECT_EQ(names[1], "silica-printed");
+  EXPECT_EQ(names[2], "ice");
+  EXPECT_STREQ(element_symbol(material_preset("silica-printed")), "Si");
   EXPECT_EQ(find_material_preset("basalt"), nullptr);
   EXPECT_STREQ(element_symbol(material_preset("ice")), "O");
 }
@@ -150,7 +186,7 @@ TEST(Material, UnknownPresetListsTheValidOnes) {
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(e.key(), "material.preset");
-    EXPECT_NE(std::string(e.what()).find("valid presets: silica, ice"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("valid presets: silica, silica-printed, ice"), std::string::npos) << e.what();
   }
   EXPECT_THROW(preset_time_step("basalt"), InputError);
 }

@@ -62,19 +62,24 @@ double v_over_vfrag(const test::ScratchDir& dir) {
   return std::stod(row.substr(0, row.find(',')));
 }
 
-TEST(Report, VelocitiesAreInTheReferenceUnitWithTheMeasuredDimerValueBeside) {
+// The unit is the measured relative v_frag of the study's material (silica
+// as run: 0.1717 m/s, docs/model.md), with the reference's 0.17 m/s beside it.
+TEST(Report, VelocitiesAreInTheMeasuredDimerUnitWithTheReferencesBeside) {
   const test::ScratchDir dir("report-unit");
   write_study(dir, "");
   write_dimer_report(dir);
-  EXPECT_NEAR(v_over_vfrag(dir), 3.4 / 0.17, 1e-4);  // 20 v_frag, as the reference counts
   const nlohmann::json constants = nlohmann::json::parse(read(dir / "report/constants.json"));
-  EXPECT_DOUBLE_EQ(constants["v_frag"].get<double>(), 0.17);
-  // This law's dimer break-up: 0.310 m/s relative, 0.155 per grain (docs/model.md).
-  EXPECT_NEAR(constants["v_frag_dimer_relative"].get<double>(), 0.310, 0.002);
-  EXPECT_NEAR(constants["v_frag_dimer_per_grain"].get<double>(), 0.155, 0.001);
+  const double unit = constants["v_frag"].get<double>();
+  EXPECT_DOUBLE_EQ(unit, constants["v_frag_dimer_relative"].get<double>());
+  EXPECT_NEAR(unit, 0.1717, 0.0005);  // the bisection's bracket is 1e-4 m/s
+  EXPECT_NEAR(constants["v_frag_dimer_per_grain"].get<double>(), unit / 2, 1e-12);
+  EXPECT_DOUBLE_EQ(constants["v_frag_reference"].get<double>(), 0.17);
+  EXPECT_EQ(constants["material_reading"], "as run");
+  EXPECT_NEAR(v_over_vfrag(dir), 3.4 / unit, 1e-4);  // 19.8 v_frag
   const std::string summary = read(dir / "report/summary.md");
-  EXPECT_NE(summary.find("v_frag = 0.17 m/s"), std::string::npos) << summary;
-  EXPECT_NE(summary.find("0.31 m/s relative"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("v_frag = 0.1717 m/s (the measured relative v_frag"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("the reference's unit: 0.17 m/s"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("silica as run"), std::string::npos) << summary;
 }
 
 TEST(Report, AnotherUnitIsTakenFromTheStudysConfiguration) {
@@ -115,8 +120,9 @@ TEST(Report, VariantsOfAStudyGetAReportEach) {
   EXPECT_EQ(read(dir / (jkr_dir + "/runs.csv")).find("ringl2012_s1"), std::string::npos);
   const nlohmann::json jkr = nlohmann::json::parse(read(dir / (jkr_dir + "/constants.json")));
   const nlohmann::json ringl = nlohmann::json::parse(read(dir / "report/contact-ringl2012/constants.json"));
-  EXPECT_NEAR(jkr["v_frag_dimer_relative"].get<double>(), 0.360, 0.002);
-  EXPECT_NEAR(ringl["v_frag_dimer_relative"].get<double>(), 0.310, 0.002);
+  // At gamma = 0.025 J/m^2 (docs/model.md, "The jkr-dt law" and "The reference as run").
+  EXPECT_NEAR(jkr["v_frag_dimer_relative"].get<double>(), 0.1976, 0.0005);
+  EXPECT_NEAR(ringl["v_frag_dimer_relative"].get<double>(), 0.1717, 0.0005);
 }
 
 // The lines of a CSV table after its header, each split at commas.

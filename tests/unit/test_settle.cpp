@@ -15,7 +15,7 @@
 namespace dustsim {
 namespace {
 
-const Material kSilica = silica();
+const Material kSilica = silica_printed();  // E_roll = 1.125e-16 J, the numbers quoted below
 
 // A clump of `n` touching grains (a simple-cubic block) at `centre`, every
 // grain moving with `velocity` plus the rigid rotation `omega` about the centre.

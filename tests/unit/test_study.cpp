@@ -197,7 +197,7 @@ speed = 3.0
     const Config c = s.job_config(job);
     presets.insert(c.material.name);
     const bool ice = c.material.name == "ice";
-    EXPECT_DOUBLE_EQ(c.material.surface_energy, ice ? 0.1 : 0.05) << job.id;
+    EXPECT_DOUBLE_EQ(c.material.surface_energy, ice ? 0.1 : 0.025) << job.id;
     EXPECT_DOUBLE_EQ(c.model.time_step, ice ? 5e-12 : 5e-11) << job.id;
     EXPECT_DOUBLE_EQ(c.collision.speed, 3.0) << job.id;
   }
