@@ -53,11 +53,20 @@ import tempfile
 
 sys.dont_write_bytecode = True
 
-PERIODIC = ["reproduction-central", "reproduction-peripheral", "reproduction-phase", "reproduction-transitions"]
+PERIODIC = ["reproduction-central", "reproduction-peripheral", "reproduction-phase", "reproduction-transitions",
+            "reproduction-baverage"]
 OPEN = "reproduction-open"
 FIGURES = ["figure1", "figure7"]  # the picture figures' runs (examples/ringl2012/figure1.toml, figure7.toml)
 SURVIVOR_PURITY = 0.9  # a fragment "is" original cluster c when this share of its grains comes from c
 TABLE1_VELOCITIES = [4.93, 10.0, 20.1, 35.0, 60.0, 85.0]  # m/s
+B_AVERAGE_VELOCITIES = [2.0] + TABLE1_VELOCITIES[:2] + [17.0] + TABLE1_VELOCITIES[2:]  # m/s (part 6)
+B_AVERAGE_B = [0.0, 0.2, 0.4, 0.6, 0.8, 0.9]  # b/R: the average's points, to 0.9 R (the reference's runs to R)
+# The three readings of the reference's "global filling factor" (results.json
+# filling_factor_readings, runs.csv): the mean local filling factor over the
+# largest fragment, over the fragments of at least 1 % of 2N, over all grains.
+FILLING_READINGS = {"filling_factor": "largest fragment",
+                    "filling_factor_significant": "fragments of >= 1 % of 2N",
+                    "filling_factor_all": "all grains"}
 STICKING_X = 0.15  # X above which an outcome counts as sticking (docs/collision.md, "Outcome analysis")
 REFERENCE = {
     "max_compaction_velocity": 4.4,  # m/s: 26 v_frag with v_frag = 0.17 m/s
@@ -170,21 +179,24 @@ def seeds_of(rows, b):
     return out
 
 
-def maximum_compaction(rows):
-    """The velocity of the highest mean filling factor at b = 0, and each seed's own maximum."""
-    phi = by_velocity(rows, 0.0, "filling_factor")
+def maximum_compaction(rows, column="filling_factor"):
+    """The velocity of the highest mean filling factor at b = 0 (in one of
+    FILLING_READINGS), and each seed's own maximum."""
+    rows = [r for r in rows if r.get(column) not in (None, "")]
+    phi = by_velocity(rows, 0.0, column)
     if not phi:
         return None
     means = {v: statistics.fmean(x) for v, x in phi.items()}
     v_best = max(means, key=means.get)
     per_seed = []
     for seed, runs in sorted(seeds_of(rows, 0.0).items()):
-        v = max(runs, key=lambda v: float(runs[v]["filling_factor"]))
+        v = max(runs, key=lambda v: float(runs[v][column]))
         # A maximum at a seed's fastest run may only be where its runs stop.
-        per_seed.append({"seed": seed, "v": v, "filling_factor": float(runs[v]["filling_factor"]),
+        per_seed.append({"seed": seed, "v": v, "filling_factor": float(runs[v][column]),
                          "within_runs": v < max(runs)})
     inside = [s for s in per_seed if s["within_runs"]]
     return {
+        "reading": FILLING_READINGS[column],
         "v": v_best,
         "filling_factor": spread(phi[v_best]),
         "seeds_at_v": len(phi[v_best]),
@@ -194,6 +206,42 @@ def maximum_compaction(rows):
         "per_seed": per_seed,
         "by_velocity": {f"{v:g}": spread(x) for v, x in phi.items()},
     }
+
+
+def compaction_readings(rows):
+    """maximum_compaction in each filling-factor reading that the runs record."""
+    out = []
+    for column in FILLING_READINGS:
+        c = maximum_compaction(rows, column)
+        if c:
+            out.append({"column": column, **c})
+    return out
+
+
+def b_average(filling_bavg_rows, tau_rows, rows):
+    """The reference's average over b (its eq. 17) at the part-6 velocities:
+    dustsim report's area-weighted averages (filling_bavg.csv, tau.csv's "avg"
+    rows: the trapezoid rule in b weighted by b, over the b values run, seeds
+    pooled), with the b values each rests on; complete where they are all of
+    B_AVERAGE_B (the reference's integral runs to R, this one to 0.9 R)."""
+    out = []
+    for v in B_AVERAGE_VELOCITIES:
+        bs = sorted({float(r["b"]) for r in rows if abs(float(r["v"]) - v) < 1e-9})
+        if not bs:
+            continue
+        phi = [r for r in filling_bavg_rows if abs(float(r["v"]) - v) < 1e-9]
+        tau = [r for r in tau_rows if r["b"] == "avg" and abs(float(r["v"]) - v) < 1e-9]
+        out.append({"v": v, "b": bs, "complete": all(any(abs(b - x) < 1e-9 for b in bs) for x in B_AVERAGE_B),
+                    "filling_factor": float(phi[0]["filling_factor_mean"]) if phi else None,
+                    "tau": optional_float(tau[0]["tau"]) if tau else None,
+                    "tau_literal": optional_float(tau[0].get("tau_literal")) if tau else None})
+    return out
+
+
+def material_readings(rows):
+    """{job: "as run" | "as printed" | ""}: each run's reading of the reference's
+    silica, from its recorded material values (runs.csv's material_reading)."""
+    return {r["job"]: r.get("material_reading", "") for r in rows}
 
 
 def crossing(points):
@@ -262,7 +310,9 @@ def tau_table(tau_rows, tau_run_rows):
                 r = near[0]
                 err = r["tau_err"]  # empty for a fit over 2 bins
                 row.update({"v": float(r["v"]), "tau": float(r["tau"]),
-                            "tau_err": optional_float(err), "points": int(r["points"])})
+                            "tau_err": optional_float(err), "points": int(r["points"]),
+                            "tau_literal": optional_float(r.get("tau_literal")),
+                            "tau_literal_err": optional_float(r.get("tau_literal_err"))})
                 if r.get("seed_fits") not in (None, "", "0"):
                     own = [x for x in tau_run_rows if x["n"] == r["n"] and float(x["v"]) == float(r["v"])
                            and abs(float(x["b"]) - b) < 1e-6 and optional_float(x["tau"]) is not None]
@@ -396,13 +446,14 @@ def kept_results(root, names):
                 yield name, job, load_json(path)
 
 
-def run_list(root):
-    """Every kept run of the five studies, from its results.json: outcome,
-    largest fragments, filling factor, when it settled, its cost and the code
-    version that made it."""
+def run_list(root, readings):
+    """Every kept run of the studies, from its results.json: outcome, largest
+    fragments, filling factor, when it settled, its cost, the code version
+    that made it and its material's reading of the reference (`readings`)."""
     out = []
     for name, job, r in kept_results(root, PERIODIC + [OPEN]):
-        out.append({"study": name, "job": job, "outcome": r["outcome"], "x": r["x"], "n1": r["n1"],
+        out.append({"study": name, "job": job, "material": readings.get(job) or "other",
+                    "outcome": r["outcome"], "x": r["x"], "n1": r["n1"],
                     "n2": r["n2"], "filling_factor": r["filling_factor"],
                     "settled_time": r.get("settled_time"), "end_reason": r.get("end_reason"),
                     "wall_seconds": (r["wall_seconds_all_attempts"]
@@ -480,8 +531,8 @@ def runs_markdown(runs):
              "Wall time: on one core, of every attempt that led to the result (a run continued from a checkpoint: "
              "its attempts up to that checkpoint and the last one; where the checkpoint did not record that time, "
              "only the last part).", "",
-             "| study | run | outcome | X | N1 | N2 | filling factor | settled at | wall time | code |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "| study | run | material | outcome | X | N1 | N2 | filling factor | settled at | wall time | code |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in runs:
         settled = (f"{1e6 * r['settled_time']:.0f} us" if r["settled_time"] is not None
                    else f"no ({r['end_reason']})")
@@ -489,11 +540,96 @@ def runs_markdown(runs):
         if r["resumed_from_step"]:
             wall += (f" (continued at step {r['resumed_from_step']})" if r["all_attempts"]
                      else f" (only the part from step {r['resumed_from_step']})")
-        lines.append(f"| {r['study']} | {r['job']} | {r['outcome']} | {r['x']:.3f} | {r['n1']} | {r['n2']} | "
-                     f"{r['filling_factor']:.4f} | {settled} | {wall} | {r['code']} |")
+        lines.append(f"| {r['study']} | {r['job']} | {r['material']} | {r['outcome']} | {r['x']:.3f} | {r['n1']} | "
+                     f"{r['n2']} | {r['filling_factor']:.4f} | {settled} | {wall} | {r['code']} |")
     if not runs:
-        lines.append("| - | - | - | - | - | - | - | - | - | - |")
+        lines.append("| - | - | - | - | - | - | - | - | - | - | - |")
     return lines
+
+
+def readings_markdown(readings):
+    """The maximum compaction at b = 0 in each filling-factor reading."""
+    if not readings:
+        return []
+    lines = ["", "### In each reading of the reference's global filling factor", "",
+             f"The reference: {100 * REFERENCE['max_compaction_increase']:.1f} % at "
+             f"{REFERENCE['max_compaction_velocity']:g} m/s. Mean local filling factor (5 R_g spheres) over:", "",
+             "| grains | v of the highest mean (m/s) | its filling factor | each seed's maximum: v (m/s) | its value |",
+             "|---|---|---|---|---|"]
+    for c in readings:
+        lines.append(f"| {c['reading']} | {c['v']:g} | {fmt(c['filling_factor'])} | "
+                     f"{fmt(c['seeds_maximum_v'], 3)} | {fmt(c['seeds_maximum_filling_factor'])} |")
+    return lines
+
+
+def b_average_markdown(rows):
+    """The average over b (eq. 17 of the reference) at the part-6 velocities."""
+    lines = ["", "## Averaged over b", ""]
+    if not rows:
+        return lines + ["No runs yet."]
+    lines += ["The area-weighted average over the b values run (trapezoid rule in b weighted by b, seeds pooled; "
+              "`dustsim report`'s filling_bavg.csv and tau.csv \"avg\" rows); complete where b = "
+              + ", ".join(f"{b:g}" for b in B_AVERAGE_B) + " R all ran: the integral then runs to 0.9 R, the "
+              "reference's to R.", "",
+              "| v (m/s) | b/R run | complete | filling factor, largest fragment | tau | tau, literal reading |",
+              "|---|---|---|---|---|---|"]
+    for r in rows:
+        lines.append(f"| {r['v']:g} | {', '.join(f'{b:g}' for b in r['b'])} | {'yes' if r['complete'] else 'no'} | "
+                     + (f"{r['filling_factor']:.4f}" if r["filling_factor"] is not None else "-") + " | "
+                     + (f"{r['tau']:.3f}" if r["tau"] is not None else "-") + " | "
+                     + (f"{r['tau_literal']:.3f}" if r.get("tau_literal") is not None else "-") + " |")
+    return lines
+
+
+def headline(s):
+    """The numbers the comparison sets side by side, as Markdown cells."""
+    c = s.get("maximum_compaction_b0")
+    cells = {
+        "material": ", ".join(s.get("material_readings", [])) or "-",
+        "max_v": f"{c['v']:g} m/s" if c else "-",
+        "max_phi": fmt(c["filling_factor"]) if c else "-",
+        "max_seeds_v": fmt(c["seeds_maximum_v"], 3) + " m/s" if c else "-",
+    }
+    for t in s.get("transitions", []):
+        if t is None:
+            continue
+        key = f"transition_{t['b']:g}"
+        cells[key] = (f"{t['v_of_mean']:.3g} m/s" if t["v_of_mean"] else "not crossed") + (
+            f" (seeds {fmt(t['seeds'], 3)})" if t["seeds"] else "")
+    for r in s.get("tau", []):
+        if "tau" in r:
+            cells[f"tau_{r['b']:g}_{r['v_table1']:g}"] = f"{r['tau']:.2f}"
+    for c in s.get("compaction_readings_b0", []):
+        cells[f"reading_{c['column']}"] = f"{fmt(c['filling_factor'], 3)} at {c['v']:g} m/s"
+    return cells
+
+
+def comparison_markdown(studies):
+    """Two reproductions (ROOT, summary) side by side with the reference's statements."""
+    cols = [(root, headline(s)) for root, s in studies]
+    lines = ["# The reproduction under both readings of the reference", "",
+             "Generated by `scripts/reproduction_report.py ROOT --compare OTHER` from the two folders' summary.json "
+             "(docs/reproduction.md). Each run's reading (\"as run\": gamma = 0.025 J/m^2; \"as printed\": 0.05) "
+             "is told from its recorded material values.", "",
+             "| | reference | " + " | ".join(f"`{root}`" for root, _ in cols) + " |",
+             "|---|---|" + "---|" * len(cols)]
+
+    def row(label, ref, key):
+        lines.append(f"| {label} | {ref} | " + " | ".join(c.get(key, "-") for _, c in cols) + " |")
+
+    row("material", "-", "material")
+    row("maximum compaction, b = 0: v", f"{REFERENCE['max_compaction_velocity']:g} m/s (26 v_frag)", "max_v")
+    row("its filling factor (largest fragment)", f"{100 * REFERENCE['max_compaction_increase']:.1f} %", "max_phi")
+    row("each seed's maximum at", "-", "max_seeds_v")
+    for column, label in FILLING_READINGS.items():
+        row(f"maximum, mean over {label}", "37.5 % at 4.4 m/s", f"reading_{column}")
+    row("sticking to fragmentation, b = 0", f"near {REFERENCE['transition_velocity_b0']:g} m/s (100 v_frag)",
+        "transition_0")
+    row("sticking to fragmentation, b = 0.8 R", "-", "transition_0.8")
+    for b in (0.0, 0.8):
+        for v in TABLE1_VELOCITIES:
+            row(f"tau, b = {b:g} R, {v:g} m/s", "Table 1", f"tau_{b:g}_{v:g}")
+    return "\n".join(lines) + "\n"
 
 
 def summary_markdown(s):
@@ -524,6 +660,7 @@ def summary_markdown(s):
             lines.append(f"| {v} | {fmt(st)} | {st['n']} |")
     else:
         lines.append("No central runs yet.")
+    lines += readings_markdown(s.get("compaction_readings_b0", []))
     lines += ["", "## Sticking to fragmentation", ""]
     for t in s["transitions"]:
         if t is None:
@@ -547,18 +684,25 @@ def summary_markdown(s):
               "tau: the fit of the seeds' pooled distribution, with its fit error and the bins fitted; beside it "
               "the fits of each seed's own distribution (tau_runs.csv), their mean +- standard deviation, "
               "and each in seed order.", "",
-              "| b/R | v Table 1 (m/s) | v run (m/s) | tau | fit error | points | seeds' own fits | each seed |",
-              "|---|---|---|---|---|---|---|---|"]
+              "| b/R | v Table 1 (m/s) | v run (m/s) | tau | fit error | points | seeds' own fits | each seed "
+              "| tau, literal reading |",
+              "|---|---|---|---|---|---|---|---|---|"]
     for r in s["tau"]:
         if "tau" in r:
             own = r.get("seeds")
+            literal = r.get("tau_literal")
             lines.append(f"| {r['b']:g} | {r['v_table1']:g} | {r['v']:g} | {r['tau']:.3f} | "
                          + (f"{r['tau_err']:.3f}" if r["tau_err"] is not None else f"- ({r['points']} bins: no error)")
                          + f" | {r['points']} | "
                          + (f"{fmt(own, 3)} ({own['n']})" if own else "-") + " | "
-                         + (", ".join(f"{x['tau']:.2f}" for x in r.get("per_seed", [])) or "-") + " |")
+                         + (", ".join(f"{x['tau']:.2f}" for x in r.get("per_seed", [])) or "-") + " | "
+                         + (f"{literal:.3f}" if literal is not None else "-") + " |")
         else:
-            lines.append(f"| {r['b']:g} | {r['v_table1']:g} | - | - | - | - | - | - |")
+            lines.append(f"| {r['b']:g} | {r['v_table1']:g} | - | - | - | - | - | - | - |")
+    lines += ["", "tau, literal reading: the fit of F(n), the number of fragments of each size n = 1..100, "
+              "normalised to F(1) = 1, sizes without fragments left out, least squares in log-log (tau.csv's "
+              "tau_literal; docs/reproduction.md)."]
+    lines += b_average_markdown(s.get("b_average", []))
     lines += ["", "## Periodic against open boundaries", ""]
     if s["boundaries"]:
         lines += ["| v (m/s) | b/R | runs | N1 periodic | N1 open | N2 periodic | N2 open | fragments periodic | fragments open | X periodic | X open |",
@@ -579,6 +723,8 @@ def main(argv=None):
     parser.add_argument("root", nargs="?", default="docs/reproduction")
     parser.add_argument("--dustsim", default="build/release/dustsim")
     parser.add_argument("--no-figures", action="store_true")
+    parser.add_argument("--compare", metavar="OTHER_ROOT",
+                        help="another reproduction's folder (its summary.json): both side by side in ROOT/comparison.md")
     args = parser.parse_args(argv)
     if not os.path.isdir(args.root):
         print(f"reproduction_report: no folder {args.root}", file=sys.stderr)
@@ -591,7 +737,7 @@ def main(argv=None):
     summary = {"progress": progress(args.root), "reference": REFERENCE, "sticking_x": STICKING_X}
     try:
         with tempfile.TemporaryDirectory() as tmp:
-            rows, open_rows, tau_rows, tau_run_rows = [], [], [], []
+            rows, open_rows, tau_rows, tau_run_rows, bavg_rows = [], [], [], [], []
             if periodic:
                 combined = os.path.join(tmp, "combined")
                 if combine(periodic, combined):
@@ -600,7 +746,10 @@ def main(argv=None):
                     rows = read_csv(os.path.join(report, "runs.csv"))
                     tau_rows = read_csv(os.path.join(report, "tau.csv"))
                     tau_run_rows = read_csv(os.path.join(report, "tau_runs.csv"))
+                    bavg_rows = read_csv(os.path.join(report, "filling_bavg.csv"))
                     constants = load_json(os.path.join(report, "constants.json"))
+                    summary["v_frag"] = {"unit": constants.get("v_frag"), "source": constants.get("v_frag_source"),
+                                         "reference": constants.get("v_frag_reference", 0.17)}
                     summary["initial_filling_factor"] = constants.get("initial_filling_factor")
             if study_folders(args.root, [OPEN]):
                 single = os.path.join(tmp, "open")
@@ -614,11 +763,15 @@ def main(argv=None):
     except subprocess.CalledProcessError as e:
         print(f"reproduction_report: {' '.join(e.cmd)} failed with status {e.returncode}", file=sys.stderr)
         return 1
+    readings = {**material_readings(rows), **material_readings(open_rows)}
+    summary["material_readings"] = sorted({r or "other" for r in readings.values()})
     summary["maximum_compaction_b0"] = maximum_compaction(rows)
+    summary["compaction_readings_b0"] = compaction_readings(rows)
     summary["transitions"] = [transition(rows, 0.0), transition(rows, 0.8)]
     summary["tau"] = tau_table(tau_rows, tau_run_rows)
+    summary["b_average"] = b_average(bavg_rows, tau_rows, rows)
     summary["boundaries"] = boundaries(rows, open_rows)
-    summary["runs"] = run_list(args.root)
+    summary["runs"] = run_list(args.root, readings)
     summary["figures"] = figure_runs(args.root)
     if not args.no_figures:
         headline_figure(rows, summary, os.path.join(args.root, "headline.png"))
@@ -627,6 +780,13 @@ def main(argv=None):
         f.write("\n")
     with open(os.path.join(args.root, "summary.md"), "w") as f:
         f.write(summary_markdown(summary))
+    if args.compare:
+        other = os.path.join(args.compare, "summary.json")
+        if not os.path.isfile(other):
+            print(f"reproduction_report: no {other} (run this script on {args.compare} first)", file=sys.stderr)
+            return 2
+        with open(os.path.join(args.root, "comparison.md"), "w") as f:
+            f.write(comparison_markdown([(args.root, summary), (args.compare, load_json(other))]))
     print(f"reproduction_report: {len(rows)} periodic and {len(open_rows)} open runs; "
           f"{os.path.join(args.root, 'summary.md')}")
     return 0

@@ -60,8 +60,9 @@ namespace {
 // The presets, each with the element symbol its grains get in snapshots (a
 // compound's heaviest element: silica SiO2 Si, water ice H2O O) and its time
 // step. Ice's 5 ps: the dimer break-up speed v_frag then lies 0.10 % above its
-// dt -> 0 limit, as silica's does at 50 ps (0.11 %), and a 1 m/s contact takes
-// 208 steps (silica: 93), an oscillation about delta_equ 227 (silica: 197).
+// dt -> 0 limit, as silica's does at 50 ps (0.08 %; silica-printed 0.10 %), and
+// a 1 m/s contact takes 208 steps (silica: 93), an oscillation about delta_equ
+// 227 (silica: 221, silica-printed 197).
 constexpr MaterialPreset kPresets[] = {
     {"silica", "Si", silica, kSilicaTimeStep},
     {"silica-printed", "Si", silica_printed, kSilicaTimeStep},

@@ -40,9 +40,9 @@ struct Material {
 
   // G = Y / (2 (1 + nu)) [Pa]
   double shear_modulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
-  // Reduced modulus of two grains of this material, 1/M = 2 (1 - nu^2) / Y [Pa].
-  // (The reference paper's printed delta_equ = 3.0e-10 m implies M = Y/(1-nu^2);
-  // its restitution fit implies this one: see docs/model.md.)
+  // Reduced modulus of two grains of this material, 1/M = 2 (1 - nu^2) / Y [Pa]:
+  // the one the reference's restitution fit implies, which also gives its printed
+  // delta_equ = 3.0e-10 m at gamma = 0.025 (docs/model.md, "The reference as run").
   double reduced_modulus() const { return youngs_modulus / (2.0 * (1.0 - poisson_ratio * poisson_ratio)); }
 };
 

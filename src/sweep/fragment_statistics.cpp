@@ -58,6 +58,22 @@ std::vector<double> number_per_unit_size(const nlohmann::json& fragment_sizes, c
   return h;
 }
 
+std::vector<double> number_per_size(const nlohmann::json& fragment_sizes) {
+  const auto largest = static_cast<std::size_t>(kPowerLawFitMaxSize);
+  std::vector<double> h(largest, 0.0);
+  for (const auto& s : fragment_sizes) {
+    const auto size = s.get<std::size_t>();
+    if (size >= 1 && size <= largest) h[size - 1] += 1.0;
+  }
+  return h;
+}
+
+std::vector<double> literal_sizes() {
+  std::vector<double> n(static_cast<std::size_t>(kPowerLawFitMaxSize));
+  for (std::size_t k = 0; k < n.size(); ++k) n[k] = static_cast<double>(k + 1);
+  return n;
+}
+
 std::vector<double> mass_fraction_per_bin(const nlohmann::json& fragment_sizes, std::size_t total_grains,
                                           const SizeBins& bins) {
   std::vector<double> m(bins.count(), 0.0);

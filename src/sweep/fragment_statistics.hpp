@@ -43,6 +43,13 @@ std::vector<double> mass_fraction_per_bin(const nlohmann::json& fragment_sizes, 
 // The largest size a power-law fit uses [grains].
 inline constexpr double kPowerLawFitMaxSize = 100.0;
 
+// The literal reading of the reference's F(n) (Ringl et al. 2012, section
+// 3.4: "the number of fragments of size n"): one value per size n = 1, 2, ...,
+// kPowerLawFitMaxSize, the fragments of exactly n grains in one run's
+// `fragment_sizes` (results.json), no bins. literal_sizes() gives the n.
+std::vector<double> number_per_size(const nlohmann::json& fragment_sizes);
+std::vector<double> literal_sizes();
+
 // Power-law fit of F(s) = C s^-tau by least squares on log F against log s,
 // over the bins whose geometric centre s = sqrt(low high) is <= kPowerLawFitMaxSize
 // (the bin [64, 127], centre 90.2, is one) and whose F > 0.

@@ -30,16 +30,46 @@ using Point = std::tuple<std::size_t, double, double>;  // (n, v, b)
 using Groups = std::map<Point, std::vector<const StudyRun*>>;
 using BValues = std::map<std::pair<std::size_t, double>, std::vector<double>>;  // (n, v) -> b ascending
 
+// The reading of the reference (reference_reading) of the material a run's
+// results.json records in its configuration (every collision job records it
+// whole); "" where it records none.
+std::string run_reading(const nlohmann::json& result) {
+  const auto config = result.find("config");
+  if (config == result.end() || !config->contains("material")) return "";
+  Material m;
+  const nlohmann::json& j = config->at("material");
+  m.name = j.value("preset", m.name);
+  m.grain_radius = j.at("grain_radius").get<double>();
+  m.grain_radius_spread = j.value("grain_radius_spread", 0.0);
+  m.density = j.at("density").get<double>();
+  m.youngs_modulus = j.at("youngs_modulus").get<double>();
+  m.poisson_ratio = j.at("poisson_ratio").get<double>();
+  m.surface_energy = j.at("surface_energy").get<double>();
+  m.damping_time = j.at("damping_time").get<double>();
+  m.rolling_yield_distance = j.at("rolling_yield_distance").get<double>();
+  return reference_reading(m);
+}
+
+// A filling-factor reading of results.json's "filling_factor_readings" as a
+// CSV cell ("" for runs made before it was recorded).
+std::string reading_cell(const nlohmann::json& result, const char* key) {
+  const auto it = result.find("filling_factor_readings");
+  if (it == result.end() || !it->contains(key)) return "";
+  return fmt::format("{:.6g}", it->at(key).get<double>());
+}
+
 std::string runs_csv(const std::vector<StudyRun>& runs) {
   std::string text =
-      "job,n,v,b,seed,rotation_seed,cluster_radius,impact_offset,n1,n2,n_s,x,outcome,filling_factor,fragment_count\n";
+      "job,n,v,b,seed,rotation_seed,cluster_radius,impact_offset,n1,n2,n_s,x,outcome,filling_factor,fragment_count,"
+      "material_reading,filling_factor_significant,filling_factor_all\n";
   for (const StudyRun& r : runs)
-    text += fmt::format("{},{},{:g},{:g},{},{},{:.6g},{:.6g},{},{},{:.6g},{:.6g},{},{:.6g},{}\n", r.job, r.n, r.v, r.b,
-                        r.seed, r.rotation_seed, r.result.value("cluster_radius", 0.0),
+    text += fmt::format("{},{},{:g},{:g},{},{},{:.6g},{:.6g},{},{},{:.6g},{:.6g},{},{:.6g},{},{},{},{}\n", r.job, r.n,
+                        r.v, r.b, r.seed, r.rotation_seed, r.result.value("cluster_radius", 0.0),
                         r.result.value("impact_offset", 0.0), r.result["n1"].get<std::size_t>(),
                         r.result["n2"].get<std::size_t>(), r.result["n_s"].get<double>(), r.result["x"].get<double>(),
                         r.result["outcome"].get<std::string>(), r.result["filling_factor"].get<double>(),
-                        r.result["fragment_count"].get<std::size_t>());
+                        r.result["fragment_count"].get<std::size_t>(), run_reading(r.result),
+                        reading_cell(r.result, "significant_fragments"), reading_cell(r.result, "all_grains"));
   return text;
 }
 
@@ -93,12 +123,17 @@ std::string filling_bavg_csv(const BValues& b_values, const std::map<Point, Poin
 
 // fragments.csv and tau.csv: F(s) per (n, v, b) and averaged over b, F(1) = 1,
 // with power-law fits; v over the report's unit v_unit. tau_runs.csv: the
-// same fit of each run's own F(s), and tau.csv's last columns the mean and
+// same fit of each run's own F(s), and tau.csv's seed columns the mean and
 // sample standard deviation over seeds of those fits (per b, not for "avg").
+// tau.csv's and tau_runs.csv's last columns: the literal reading's fit
+// (number_per_size: the fragments of each size n = 1..100, no bins, F(1) = 1,
+// sizes without fragments left out; docs/sweeps.md).
 struct FragmentTables {
   std::string fragments = "n,v,b,bin_low,bin_high,size_centre,F,F_err\n";
-  std::string tau = "n,v,b,v_over_vfrag,tau,tau_err,C,points,seed_fits,tau_seed_mean,tau_seed_sd\n";
-  std::string tau_runs = "job,n,v,b,seed,tau,tau_err,points\n";
+  std::string tau =
+      "n,v,b,v_over_vfrag,tau,tau_err,C,points,seed_fits,tau_seed_mean,tau_seed_sd,"
+      "tau_literal,tau_literal_err,literal_points\n";
+  std::string tau_runs = "job,n,v,b,seed,tau,tau_err,points,tau_literal,tau_literal_err,literal_points\n";
 };
 
 // The divisor that makes F = 1 in the size-1 bin; 1 for a distribution
@@ -113,51 +148,94 @@ std::vector<double> normalised_to_single_grains(const std::vector<double>& f) {
   return fn;
 }
 
+// A fit's tau, its error and its point count as CSV cells ("" where it has none).
+std::string fit_cells(const PowerLawFit& fit) {
+  return fmt::format("{},{},{}", fit.ok ? fmt::format("{:.6g}", fit.tau) : "",
+                     fit.has_err ? fmt::format("{:.3g}", fit.tau_err) : "", fit.points);
+}
+
+// One distribution of a point or of a run, in both readings: log2 bins per
+// unit size (F, with its standard error over seeds), and per size (literal).
+struct Distribution {
+  std::vector<double> f, err, literal;
+};
+
+// The distribution of one run: the log2 bins, and the literal reading.
+Distribution run_distribution(const nlohmann::json& fragment_sizes, const SizeBins& bins) {
+  return {number_per_unit_size(fragment_sizes, bins), {}, number_per_size(fragment_sizes)};
+}
+
+// Adds w x `d` to `sum` (errors in quadrature: sum.err holds variances until finished).
+void accumulate(Distribution& sum, const Distribution& d, double w) {
+  if (sum.f.empty()) sum = {std::vector<double>(d.f.size(), 0.0), std::vector<double>(d.f.size(), 0.0),
+                            std::vector<double>(d.literal.size(), 0.0)};
+  for (std::size_t k = 0; k < d.f.size(); ++k) {
+    sum.f[k] += w * d.f[k];
+    sum.err[k] += w * w * d.err[k] * d.err[k];
+  }
+  for (std::size_t k = 0; k < d.literal.size(); ++k) sum.literal[k] += w * d.literal[k];
+}
+
+// The seeds' mean distribution of one point, with the standard error of each bin.
+Distribution point_distribution(const std::vector<Distribution>& runs) {
+  Distribution out;
+  if (runs.empty()) return out;
+  const std::size_t bins = runs[0].f.size(), sizes = runs[0].literal.size();
+  out.f.resize(bins);
+  out.err.resize(bins);
+  out.literal.assign(sizes, 0.0);
+  for (std::size_t k = 0; k < bins; ++k) {
+    std::vector<double> per_run;
+    for (const Distribution& r : runs) per_run.push_back(r.f[k]);
+    out.f[k] = mean(per_run);
+    out.err[k] = sem(per_run);
+  }
+  for (const Distribution& r : runs)
+    for (std::size_t k = 0; k < sizes; ++k) out.literal[k] += r.literal[k] / static_cast<double>(runs.size());
+  return out;
+}
+
 FragmentTables fragment_tables(const Groups& groups, const BValues& b_values, std::size_t max_size, double v_unit) {
   FragmentTables out;
   const SizeBins bins(max_size);
-  const std::vector<double> centres = bins.centres();
-  auto emit = [&](std::size_t n, double v, const std::string& b, const std::vector<double>& f,
-                  const std::vector<double>& err, const std::vector<double>& seed_taus) {
-    const double norm = single_grain_norm(f);  // F_err scales with F
-    const std::vector<double> fn = normalised_to_single_grains(f);
-    for (std::size_t k = 0; k < f.size(); ++k)
+  const std::vector<double> centres = bins.centres(), sizes = literal_sizes();
+  auto emit = [&](std::size_t n, double v, const std::string& b, const Distribution& d,
+                  const std::vector<double>& seed_taus) {
+    const double norm = single_grain_norm(d.f);  // F_err scales with F
+    const std::vector<double> fn = normalised_to_single_grains(d.f);
+    for (std::size_t k = 0; k < d.f.size(); ++k)
       out.fragments += fmt::format("{},{:g},{},{},{},{:.6g},{:.6g},{:.3g}\n", n, v, b, bins.low[k], bins.high[k],
-                                   centres[k], fn[k], err[k] / norm);
+                                   centres[k], fn[k], d.err[k] / norm);
     const PowerLawFit fit = fit_power_law(centres, fn);
-    out.tau += fmt::format("{},{:g},{},{:.6g},{},{},{},{},{},{},{}\n", n, v, b, v / v_unit,
+    const PowerLawFit literal = fit_power_law(sizes, normalised_to_single_grains(d.literal));
+    out.tau += fmt::format("{},{:g},{},{:.6g},{},{},{},{},{},{},{},{}\n", n, v, b, v / v_unit,
                            fit.ok ? fmt::format("{:.6g}", fit.tau) : "",
                            fit.has_err ? fmt::format("{:.3g}", fit.tau_err) : "",
                            fit.ok ? fmt::format("{:.6g}", fit.c) : "", fit.points, seed_taus.size(),
                            seed_taus.empty() ? "" : fmt::format("{:.6g}", mean(seed_taus)),
-                           seed_taus.size() < 2 ? "" : fmt::format("{:.3g}", sample_stdev(seed_taus)));
+                           seed_taus.size() < 2 ? "" : fmt::format("{:.3g}", sample_stdev(seed_taus)),
+                           fit_cells(literal));
   };
   for (const auto& [nv, bs] : b_values) {
     const std::vector<double> w = area_weights(bs);
-    std::vector<double> avg(bins.low.size(), 0.0), avg_var(bins.low.size(), 0.0);
+    Distribution avg;
     for (std::size_t kb = 0; kb < bs.size(); ++kb) {
-      std::vector<std::vector<double>> per_bin(bins.low.size());
+      std::vector<Distribution> runs;
       std::vector<double> seed_taus;  // each run's own fit, where it has one
       for (const StudyRun* r : groups.at({nv.first, nv.second, bs[kb]})) {
-        const std::vector<double> h = number_per_unit_size(r->result["fragment_sizes"], bins);
-        for (std::size_t k = 0; k < h.size(); ++k) per_bin[k].push_back(h[k]);
-        const PowerLawFit own = fit_power_law(centres, normalised_to_single_grains(h));
+        runs.push_back(run_distribution(r->result["fragment_sizes"], bins));
+        const PowerLawFit own = fit_power_law(centres, normalised_to_single_grains(runs.back().f));
+        const PowerLawFit own_literal = fit_power_law(sizes, normalised_to_single_grains(runs.back().literal));
         if (own.ok) seed_taus.push_back(own.tau);
-        out.tau_runs += fmt::format("{},{},{:g},{:g},{},{},{},{}\n", r->job, r->n, r->v, r->b, r->seed,
-                                    own.ok ? fmt::format("{:.6g}", own.tau) : "",
-                                    own.has_err ? fmt::format("{:.3g}", own.tau_err) : "", own.points);
+        out.tau_runs += fmt::format("{},{},{:g},{:g},{},{},{}\n", r->job, r->n, r->v, r->b, r->seed, fit_cells(own),
+                                    fit_cells(own_literal));
       }
-      std::vector<double> f(bins.low.size()), e(bins.low.size());
-      for (std::size_t k = 0; k < f.size(); ++k) {
-        f[k] = mean(per_bin[k]);
-        e[k] = sem(per_bin[k]);
-        avg[k] += w[kb] * f[k];
-        avg_var[k] += w[kb] * w[kb] * e[k] * e[k];
-      }
-      emit(nv.first, nv.second, fmt::format("{:g}", bs[kb]), f, e, seed_taus);
+      const Distribution point = point_distribution(runs);
+      accumulate(avg, point, w[kb]);
+      emit(nv.first, nv.second, fmt::format("{:g}", bs[kb]), point, seed_taus);
     }
-    for (double& v : avg_var) v = std::sqrt(v);
-    emit(nv.first, nv.second, "avg", avg, avg_var, {});
+    for (double& v : avg.err) v = std::sqrt(v);
+    emit(nv.first, nv.second, "avg", avg, {});
   }
   return out;
 }

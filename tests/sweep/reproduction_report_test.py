@@ -33,7 +33,7 @@ def main():
     assert [(p["study"], p["finished"], p["jobs"]) for p in s["progress"]] == [
         ("reproduction-central", 4, 4), ("reproduction-peripheral", 4, 4),
         ("reproduction-phase", 4, 4), ("reproduction-transitions", 4, 4),
-        ("reproduction-open", 2, 2)], s["progress"]
+        ("reproduction-baverage", 0, None), ("reproduction-open", 2, 2)], s["progress"]
     # Phase's b = 0.8 runs at 3 and 40 m/s, seed 1, are peripheral's too: 16 jobs, 14 runs.
     with open(os.path.join(root, "report", "runs.csv")) as f:
         runs = f.read().splitlines()[1:]
@@ -123,7 +123,9 @@ def main():
     assert central == ["b0_n150_v3_s1", "b0_n150_v3_s2", "b0_n150_v40_s1", "b0_n150_v40_s2"], central
     first = next(r for r in listed if r["job"] == "b0_n150_v3_s1")
     assert abs(first["filling_factor"] - phi[0]) < 1e-12, first
-    assert f"| reproduction-central | b0_n150_v3_s1 | {first['outcome']} |" in md
+    # Runs of gamma = 0.05 silica, made when that was the default, are "as printed".
+    assert first["material"] == "as printed" and s["material_readings"] == ["as printed"], (first, s["material_readings"])
+    assert f"| reproduction-central | b0_n150_v3_s1 | as printed | {first['outcome']} |" in md
     # The Figure 1 run (its --quick version): each cluster's largest surviving
     # piece, from results.json's large fragments and their grains' origin.
     fig = s["figures"]
@@ -154,6 +156,7 @@ def main():
         kept = figure_files()
         assert len(made) >= 3 and kept == made, (sorted(made), sorted(kept))
         assert open(os.path.join(root, "headline.png"), "rb").read() == headline
+    as_run(dustsim, work, source, root, figures)
     # Two studies that hold one job id with different configurations are refused.
     bad = os.path.join(root, "reproduction-phase", "jobs", "b0.8_n150_v3_s1", "results.json")
     r = json.load(open(bad))
@@ -162,6 +165,46 @@ def main():
     proc = subprocess.run(cmd, capture_output=True, text=True)
     assert proc.returncode == 2 and "b0.8_n150_v3_s1" in proc.stderr, (proc.returncode, proc.stderr)
     print("reproduction_report_test: ok")
+
+
+def as_run(dustsim, work, source, printed_root, figures):
+    """The as-run subset (tests/data/reproduction-as-run-tiny: the central and
+    b-average studies' --quick runs at gamma = 0.025): its labels, the three
+    filling-factor readings, the literal tau, the average over b, and the
+    comparison with the printed subset."""
+    root = os.path.join(work, "as-run")
+    shutil.copytree(os.path.join(source, "tests", "data", "reproduction-as-run-tiny"), root)
+    script = os.path.join(source, "scripts", "reproduction_report.py")
+    subprocess.run([sys.executable, script, root, "--dustsim", dustsim, "--compare", printed_root]
+                   + ([] if figures else ["--no-figures"]), check=True, stdout=subprocess.DEVNULL)
+    s = json.load(open(os.path.join(root, "summary.json")))
+    assert s["material_readings"] == ["as run"], s["material_readings"]
+    assert all(r["material"] == "as run" for r in s["runs"]) and len(s["runs"]) == 26, len(s["runs"])
+    # The unit is the measured dimer v_frag of the runs' material, 0.1717 m/s.
+    assert abs(s["v_frag"]["unit"] - 0.1717) < 5e-4 and s["v_frag"]["reference"] == 0.17, s["v_frag"]
+    # Each reading's maximum: the mean over seeds of results.json's readings at
+    # the velocity where that mean is highest (6 digits of runs.csv).
+    readings = {c["column"]: c for c in s["compaction_readings_b0"]}
+    assert sorted(readings) == ["filling_factor", "filling_factor_all", "filling_factor_significant"], readings
+    keys = {"filling_factor": "largest_fragment", "filling_factor_significant": "significant_fragments",
+            "filling_factor_all": "all_grains"}
+    for column, key in keys.items():
+        c = readings[column]
+        values = [json.load(open(os.path.join(root, "reproduction-central", "jobs", f"b0_n150_v{c['v']:g}_s{seed}",
+                                              "results.json")))["filling_factor_readings"][key] for seed in (1, 2)]
+        assert abs(c["filling_factor"]["mean"] - sum(values) / 2) < 1e-6, (column, c, values)
+    # The literal reading of tau beside the binned fit, where a fit exists.
+    assert all("tau_literal" in r for r in s["tau"] if "tau" in r), s["tau"]
+    # The average over b: at 4.93 m/s the b-average study's b = 0, 0.2, 0.4,
+    # 0.6 and 0.9 (no 0.8 in this subset: not complete).
+    bavg = {r["v"]: r for r in s["b_average"]}
+    assert bavg[4.93]["b"] == [0.0, 0.2, 0.4, 0.6, 0.9] and not bavg[4.93]["complete"], bavg
+    assert bavg[4.93]["filling_factor"] is not None, bavg
+    md = open(os.path.join(root, "summary.md")).read()
+    assert "## Averaged over b" in md and "### In each reading" in md
+    comparison = open(os.path.join(root, "comparison.md")).read()
+    assert "| material | - | as run | as printed |" in comparison, comparison
+    assert "near 17 m/s" in comparison and "37.5 % at 4.4 m/s" in comparison, comparison
 
 
 if __name__ == "__main__":

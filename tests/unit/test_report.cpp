@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/temp_path.hpp"
+#include "sweep/fragment_statistics.hpp"
 #include "sweep/report.hpp"
 
 namespace dustsim {
@@ -164,7 +165,7 @@ TEST(Report, TauIsFittedToEachSeedBesideThePooledDistribution) {
   const auto tau_rows = csv_rows(read(dir / "report/tau.csv"));
   ASSERT_EQ(tau_rows.size(), 2u);  // b = 0 and the average over b
   const auto& pooled = tau_rows[0];
-  ASSERT_EQ(pooled.size(), 11u);
+  ASSERT_EQ(pooled.size(), 14u);
   EXPECT_EQ(pooled[2], "0");
   EXPECT_NEAR(std::stod(pooled[4]), 2.0, 1e-5);  // 6 significant digits written
   EXPECT_EQ(pooled[8], "2");                     // both seeds fitted
@@ -180,6 +181,40 @@ TEST(Report, TauIsFittedToEachSeedBesideThePooledDistribution) {
   EXPECT_EQ(run_rows[0][7], "2");  // bins fitted
   EXPECT_EQ(run_rows[1][0], "s2");
   EXPECT_NEAR(std::stod(run_rows[1][5]), std::log(8.0) / log_centre, 1e-5);
+  // The literal reading, the number of fragments of each size: seed 1 has
+  // F(1) = 4, F(2) = 2 (tau = ln 2 / ln 2 = 1), seed 2 F(1) = 8, F(2) = 2
+  // (tau = 2); pooled, F(1) = 6, F(2) = 2 (tau = ln 3 / ln 2).
+  ASSERT_EQ(run_rows[0].size(), 11u);
+  EXPECT_NEAR(std::stod(run_rows[0][8]), 1.0, 1e-5);
+  EXPECT_EQ(run_rows[0][10], "2");
+  EXPECT_NEAR(std::stod(run_rows[1][8]), 2.0, 1e-5);
+  EXPECT_NEAR(std::stod(pooled[11]), std::log(3.0) / std::log(2.0), 1e-5);
+  EXPECT_EQ(pooled[13], "2");
+}
+
+// The literal reading fits the number of fragments of each size n <= 100 with
+// sizes that hold none left out: 3600 / n^2 fragments of each size n that
+// divides 60 (12 sizes, none of the others) is a power law of tau = 2 exactly,
+// while the log2 bins, which average the empty sizes in, give another slope.
+TEST(Report, LiteralTauFitsEachSizeLeavingOutSizesWithoutFragments) {
+  nlohmann::json sizes = nlohmann::json::array();
+  for (int n = 1; n <= 60; ++n)
+    if (60 % n == 0)
+      for (int k = 0; k < 3600 / (n * n); ++k) sizes.push_back(n);
+  const std::vector<double> literal = number_per_size(sizes);
+  ASSERT_EQ(literal.size(), 100u);
+  EXPECT_EQ(literal[0], 3600.0);
+  EXPECT_EQ(literal[6], 0.0);  // n = 7
+  EXPECT_EQ(literal[59], 1.0);  // n = 60
+  std::vector<double> normalised(literal.size());
+  for (std::size_t k = 0; k < literal.size(); ++k) normalised[k] = literal[k] / literal[0];
+  const PowerLawFit fit = fit_power_law(literal_sizes(), normalised);
+  EXPECT_EQ(fit.points, 12);
+  EXPECT_NEAR(fit.tau, 2.0, 1e-12);
+  EXPECT_NEAR(fit.tau_err, 0.0, 1e-9);
+  const SizeBins bins(120);
+  const PowerLawFit binned = fit_power_law(bins.centres(), number_per_unit_size(sizes, bins));
+  EXPECT_GT(std::abs(binned.tau - 2.0), 0.1);
 }
 
 }  // namespace
