@@ -61,6 +61,18 @@ run_dustsim(0 "smallest relative speed" vfrag --json --tolerance 1e-3)
 foreach(k v_frag_relative v_frag_per_grain e_break)
   string(JSON ignored GET "${LAST_OUTPUT}" ${k})
 endforeach()
+# With no flags, the reference as run (docs/model.md, "The reference as run"):
+# its measured 0.17 m/s within 0.005 (this law: 0.1717); the printed reading
+# one flag away: 0.3100 m/s.
+string(JSON vf GET "${LAST_OUTPUT}" v_frag_relative)
+if(NOT vf MATCHES "^0\\.1(7[0-4]|6[5-9])")
+  message(FATAL_ERROR "vfrag with the defaults: ${vf} m/s, expected 0.17 +- 0.005")
+endif()
+run_dustsim(0 "smallest relative speed" vfrag --preset silica-printed --json --tolerance 1e-3)
+string(JSON vf GET "${LAST_OUTPUT}" v_frag_relative)
+if(NOT vf MATCHES "^0\\.31[01]")
+  message(FATAL_ERROR "vfrag --preset silica-printed: ${vf} m/s, expected 0.3100")
+endif()
 
 # The ice preset (docs/model.md, "Materials"): its material, its own time step, e = 0.69.
 run_dustsim(0 "\"preset\": \"ice\"" material --preset ice --json)
