@@ -44,14 +44,15 @@ void write_lammps_dump(const std::string& path, const Particles& p, const Box& b
     fmt::format_to(it, "ITEM: TIMESTEP\n{}\nITEM: NUMBER OF ATOMS\n{}\nITEM: BOX BOUNDS {b} {b} {b}\n", step, p.size(),
                    fmt::arg("b", lammps_boundary(box)));
     for (int k = 0; k < 3; ++k) fmt::format_to(it, "0 {:.9g}\n", box.side);
-    fmt::format_to(it, "ITEM: ATOMS id type xu yu zu vx vy vz radius cluster fragment phi\n");
+    // LAMMPS's granular `dump custom` names: omegax/y/z the spin [rad/s], mass [kg].
+    fmt::format_to(it, "ITEM: ATOMS {}\n", kLammpsDumpColumns);
     out << s;
     for (std::size_t i = 0; i < p.size(); ++i) {
       s.clear();
-      fmt::format_to(it, "{} {} {:.9g} {:.9g} {:.9g} {:.6g} {:.6g} {:.6g} {:.6g} {} {} {:.4f}\n", p.id[i] + 1,
-                     p.origin[i] + 1, p.position[i].x, p.position[i].y, p.position[i].z, p.velocity[i].x,
-                     p.velocity[i].y, p.velocity[i].z, p.radius[i], static_cast<int>(p.origin[i]), fields.fragment[i],
-                     fields.filling_factor[i]);
+      fmt::format_to(it, "{} {} {:.9g} {:.9g} {:.9g} {:.6g} {:.6g} {:.6g} {:.6g} {:.6g} {:.6g} {:.6g} {:.9g} {} {} {:.4f}\n",
+                     p.id[i] + 1, p.origin[i] + 1, p.position[i].x, p.position[i].y, p.position[i].z, p.velocity[i].x,
+                     p.velocity[i].y, p.velocity[i].z, p.spin[i].x, p.spin[i].y, p.spin[i].z, p.radius[i], p.mass[i],
+                     static_cast<int>(p.origin[i]), fields.fragment[i], fields.filling_factor[i]);
       out << s;
     }
   });

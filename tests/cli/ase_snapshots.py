@@ -73,7 +73,7 @@ def read_grains(path):
     meta = json.loads(lines[1][2:])
     rows = np.array([[float(x) for x in line.split()] for line in lines[3:]])
     return meta, {"id": rows[:, 0].astype(int), "origin": rows[:, 1].astype(int), "radius": rows[:, 2],
-                  "position": rows[:, 3:6], "velocity": rows[:, 6:9]}
+                  "position": rows[:, 3:6], "velocity": rows[:, 6:9], "spin": rows[:, 9:12]}
 
 
 def grain_masses(meta, grains):
@@ -95,6 +95,17 @@ def check_dump(path, meta, grains):
     check_close(f"{path}: positions", atoms.positions / length, grains["position"], relative_bound(9))
     check_close(f"{path}: velocities", atoms.get_velocities() / speed, grains["velocity"], relative_bound(6))
     check_box(path, atoms, meta["box"], meta["periodic"], length)
+    # The spin and mass columns, by name (LAMMPS's granular dump custom names),
+    # read as text: rows in id order, as the grain file.
+    with open(path) as f:
+        lines = f.read().splitlines()
+    head = next(k for k, line in enumerate(lines) if line.startswith("ITEM: ATOMS"))
+    names = lines[head].split()[2:]
+    table = np.array([[float(x) for x in line.split()] for line in lines[head + 1:]])
+    table = table[np.argsort(table[:, names.index("id")])]
+    omega = table[:, [names.index("omegax"), names.index("omegay"), names.index("omegaz")]]
+    check_close(f"{path}: omegax/y/z", omega, grains["spin"], relative_bound(6))
+    check_close(f"{path}: mass", table[:, names.index("mass")], grain_masses(meta, grains), relative_bound(9))
 
 
 def check_xyz(path, meta, grains):
