@@ -43,28 +43,35 @@ void register_collide(CLI::App& app) {
   struct Options {
     CommonOptions common;
     std::string out, resume;
-    bool quiet = false;
+    bool quiet = false, overwrite = false;
   };
   auto opts = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("collide", "Collide two porous clusters and analyse the outcome");
   add_common_options(*cmd, opts->common);
   cmd->add_option("--out", opts->out, "Run folder (default: a new folder under runs/)");
   cmd->add_flag("--quiet", opts->quiet, "No progress line");
-  cmd->add_option("--resume", opts->resume, "Continue the run in this folder from its checkpoint (its config.toml)");
+  cmd->add_option("--resume", opts->resume,
+                  "Continue the run in this folder from its checkpoint (its config.toml; --set may change only "
+                  "collision.duration, engine.threads and output.* keys)");
+  cmd->add_flag("--overwrite", opts->overwrite,
+                "Remove the files of an earlier run in --out first (without it such a folder is refused)");
   cmd->footer(
       "Short names for --set: n (grains per cluster), n_b and kind_b (cluster b's grains and kind, for unequal "
       "partners), phi (filling factor), v (m/s), b (impact parameter, fraction of R), t_end (s), dt (s), seed, "
       "threads, box (m). See examples/config.toml for every key.");
   cmd->callback([opts] {
     const bool resume = !opts->resume.empty();
-    if (resume && (opts->common.config_file || !opts->common.overrides.empty() || opts->common.preset || !opts->out.empty()))
+    if (resume && (opts->common.config_file || opts->common.preset || !opts->out.empty() || opts->overwrite))
       throw InputError("--resume", opts->resume,
-                       "continues with the folder's own config.toml: --config, --set, --preset and --out do not apply");
-    const Config c = resume ? load_run_config(opts->resume) : load(opts->common);
+                       "continues with the folder's own config.toml: --config, --preset, --out and --overwrite do "
+                       "not apply");
+    const Config c = resume ? load_run_config(opts->resume, opts->common.overrides) : load(opts->common);
     const std::string dir = resume ? opts->resume : (opts->out.empty() ? new_run_folder() : opts->out);
     install_interrupt_handlers();
     ProgressLine progress(opts->quiet || opts->common.json);
     JobOptions job{dir, resume, [&](const ThermoRow& row, std::uint64_t total) { progress.update(row, total); }};
+    job.overwrite = opts->overwrite;
+    job.warn = [](const std::string& w) { fmt::print(stderr, "dustsim: warning: {}\n", w); };
     const nlohmann::json result = run_collision_job(c, job);
     if (opts->common.json)
       print_json(result);

@@ -11,6 +11,7 @@
 #include "core/interrupt.hpp"
 #include "sweep/report.hpp"
 #include "sweep/study.hpp"
+#include "sweep/study_results.hpp"
 #include "sweep/sweep_runner.hpp"
 
 namespace dustsim::cli {
@@ -33,8 +34,9 @@ std::optional<std::pair<int, int>> launcher_task() {
 
 // The report of a study folder: its results, its law's measured dimer
 // break-up speed (beside the report's velocity unit), the tables.
-ReportSummary report_of(const std::string& study_dir) {
+ReportSummary report_of(const std::string& study_dir, bool skip_damaged) {
   const StudyResults study = load_study_results(study_dir);
+  check_damaged(study, study_dir, skip_damaged);
   return write_report(study, study_dir, [](const Config& c) {
     return find_fragmentation_velocity(c.material, c.model, 1e-4);
   });
@@ -98,7 +100,7 @@ void register_sweep(CLI::App& app) {
                                     "same command continues them",
                                     s.skipped, s.ran, s.interrupted));
     if (opts->report) {
-      const ReportSummary r = report_of(so.study_dir);
+      const ReportSummary r = report_of(so.study_dir, false);
       for (const std::string& dir : r.table_dirs)
         if (make_figures(dir) != 0) throw std::runtime_error("figures failed");
     }
@@ -115,14 +117,16 @@ void register_sweep(CLI::App& app) {
 void register_report(CLI::App& app) {
   struct Options {
     std::string dir;
-    bool no_figures = false;
+    bool no_figures = false, skip_damaged = false;
   };
   auto opts = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("report", "Aggregate a study folder into tables and figures (STUDY/report/)");
   cmd->add_option("STUDY_DIR", opts->dir, "The study folder a sweep wrote")->required();
   cmd->add_flag("--no-figures", opts->no_figures, "Only the tables");
+  cmd->add_flag("--skip-damaged", opts->skip_damaged,
+                "Leave out jobs whose results.json is damaged (else they are an error naming each)");
   cmd->callback([opts] {
-    const ReportSummary r = report_of(opts->dir);
+    const ReportSummary r = report_of(opts->dir, opts->skip_damaged);
     fmt::print("report of {} finished jobs (of {}) in {}/\n", r.finished, r.jobs, r.report_dir);
     if (!opts->no_figures)
       for (const std::string& dir : r.table_dirs)

@@ -102,10 +102,12 @@ struct PendingError {
 };
 
 std::string collide(const std::optional<std::string>& file, const std::vector<std::string>& overrides,
-                    const std::string& out_dir, bool resume, const std::optional<py::function>& progress) {
-  const Config c = resume ? load_run_config(out_dir) : load(file, overrides);
+                    const std::string& out_dir, bool resume, bool overwrite,
+                    const std::optional<py::function>& progress) {
+  const Config c = resume ? load_run_config(out_dir, overrides) : load(file, overrides);
   PendingError pending;
   JobOptions job{out_dir, resume, nullptr, nullptr};
+  job.overwrite = overwrite;
   if (progress)
     job.progress = [&](const ThermoRow& row, std::uint64_t total) {
       py::gil_scoped_acquire gil;
@@ -180,6 +182,6 @@ PYBIND11_MODULE(_dustsim, m) {
   }, py::arg("config_file"), py::arg("overrides"));
   m.def("grow", &grow, py::arg("config_file"), py::arg("overrides"));
   m.def("collide", &collide, py::arg("config_file"), py::arg("overrides"), py::arg("out_dir"), py::arg("resume"),
-        py::arg("progress"));
+        py::arg("overwrite"), py::arg("progress"));
   m.def("read_grains", &read_grains, py::arg("path"));
 }

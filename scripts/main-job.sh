@@ -11,7 +11,8 @@ cmake --build --preset release
 out="${1:-runs/main}"
 shift || true
 bin=build/release/dustsim
-"$bin" collide --out "$out" "$@"
+# --overwrite: the folder of an earlier main job is replaced, so the command can be rerun.
+"$bin" collide --out "$out" --overwrite "$@"
 # Debian's python3 carries matplotlib; a python3 earlier on PATH may not.
 python=/usr/bin/python3
 [ -x "$python" ] || python=python3

@@ -28,7 +28,8 @@ set(experiments_SOURCES
   experiments/two_grain.cpp experiments/two_grain_json.cpp experiments/collision_run.cpp
   experiments/collision_job.cpp experiments/settle_tracker.cpp experiments/run_files.cpp
   experiments/job_observer.cpp experiments/csv_log.cpp experiments/material_report.cpp
-  experiments/cluster_report.cpp experiments/history_json.cpp)
+  experiments/cluster_report.cpp experiments/history_json.cpp experiments/run_folder.cpp
+  experiments/run_identity.cpp)
 set(sweep_SOURCES sweep/study.cpp sweep/sweep_runner.cpp sweep/report.cpp sweep/study_results.cpp
   sweep/fragment_statistics.cpp sweep/outcome_table.cpp sweep/outcome_table_writer.cpp)
 

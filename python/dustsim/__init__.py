@@ -22,6 +22,7 @@ KeyboardInterrupt.
 import json
 import os
 import tempfile
+import warnings
 
 from . import _dustsim
 from ._dustsim import InputError, SimulationError
@@ -106,26 +107,39 @@ def grow(n=None, phi=None, seed=None, kind=None, radius=None, config=None, set=N
     return out
 
 
-def collide(config=None, out=None, set=None, progress=None, resume=False):
+def collide(config=None, out=None, set=None, progress=None, resume=False, overwrite=False):
     """One collision with every output file in the run folder `out` (a new
-    temporary folder if None); returns results.json as a dict, with "run_dir".
+    temporary folder if None, removed again if the run fails before writing
+    anything); returns results.json as a dict, with "run_dir".
 
     progress: called as progress(row) at every time-series row, with the row
     as a dict (step, total_steps, time, energies [J], contacts, fragments,
     largest_fragment); an exception in it stops the run (checkpoint written)
     and reaches the caller. resume: continue the run in `out` from its
-    checkpoint, with the folder's own config.toml (config and set must be None).
-    The engine runs with the GIL released."""
+    checkpoint, with the folder's own config.toml (config must be None; `set`
+    may change only collision.duration, engine.threads and output.* keys).
+    overwrite: a folder `out` that holds another run's files is refused
+    unless this is true, which removes those files first. A resumed
+    checkpoint that predates trajectory records gives a warning
+    (results["warnings"]). The engine runs with the GIL released."""
     if resume:
-        if out is None or config is not None or set:
+        if out is None or config is not None or overwrite:
             raise InputError(f"resume = true: continues the run folder `out` with its own config.toml; "
-                             f"config and set do not apply (out = {out!r})")
-        file, overrides = None, []
+                             f"config and overwrite do not apply (out = {out!r})")
+        file, overrides = _sources(None, set)
     else:
         file, overrides = _sources(config, set)
-    if out is None:
+    made = out is None
+    if made:
         out = tempfile.mkdtemp(prefix="dustsim-collide-")
     out = os.fspath(out)
-    result = json.loads(_dustsim.collide(file, overrides, out, resume, progress))
+    try:
+        result = json.loads(_dustsim.collide(file, overrides, out, resume, overwrite, progress))
+    except BaseException:
+        if made and not os.listdir(out):
+            os.rmdir(out)
+        raise
+    for w in result.get("warnings", []):
+        warnings.warn(w, stacklevel=2)
     result["run_dir"] = out
     return result

@@ -179,4 +179,10 @@ CollisionOutcome analyze_outcome(const Particles& p, const Box& box, const Conta
   return out;
 }
 
+bool clusters_touch(const Particles& p, const ContactList& contacts) {
+  for (const auto& [i, j] : contacts)
+    if (p.origin[i] != p.origin[j]) return true;
+  return false;
+}
+
 }  // namespace dustsim

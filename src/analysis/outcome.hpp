@@ -12,6 +12,9 @@ namespace dustsim {
 
 inline constexpr std::size_t kLargeFragment = 10;  // fragments above this size get structure and temperature
 inline constexpr double kStickingThreshold = 0.15; // outcome "sticking" if X > this
+// The outcome of a run in which the two clusters never touched (a miss, or a
+// run too short to meet): neither sticking nor fragmentation.
+inline constexpr const char* kNoContact = "no contact";
 
 struct FragmentSummary {
   std::size_t size = 0;
@@ -79,7 +82,9 @@ struct CollisionOutcome {
   std::size_t n1 = 0, n2 = 0;      // the two largest fragments
   double destruction = 0.0;        // N_s = 1 - (N1 + N2) / (2N)
   double asymmetry = 0.0;          // X = (N1 - N2) / (2N)
-  std::string outcome;             // "sticking" if X > 0.15, else "fragmentation"
+  // "sticking" if X > 0.15, else "fragmentation"; a collision job sets
+  // kNoContact when the clusters never touched (its history, not this state, tells).
+  std::string outcome;
   double filling_factor = 0.0;     // mean local filling factor of the largest fragment (any size)
   FillingFactorReadings filling_readings;  // the three readings of the reference's global phi
   std::vector<std::size_t> fragment_sizes;      // descending
@@ -96,6 +101,9 @@ struct CollisionOutcome {
 // The outcome of the grains here plus those that escaped an open box.
 CollisionOutcome analyze_outcome(const Particles& particles, const Box& box, const ContactList& contacts,
                                  const std::vector<EscapedFragment>& escaped = {});
+
+// Whether any contact joins grains of different original clusters.
+bool clusters_touch(const Particles& particles, const ContactList& contacts);
 
 // One fragment's summary; `local_phi` (if given) receives its grains' local
 // filling factors, in `members` order. `origins`: how many original clusters.

@@ -1,6 +1,7 @@
 #include "experiments/collision_job.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <chrono>
@@ -10,8 +11,11 @@
 #include "contact/derived_constants.hpp"
 #include "analysis/outcome.hpp"
 #include "core/error.hpp"
+#include "core/validate.hpp"
 #include "experiments/job_observer.hpp"
 #include "experiments/run_files.hpp"
+#include "experiments/run_folder.hpp"
+#include "experiments/run_identity.hpp"
 #include "experiments/settle_tracker.hpp"
 #include "experiments/two_grain.hpp"
 #include "generate/collision_setup.hpp"
@@ -77,9 +81,14 @@ SettleSettings settle_settings(const Config& config) {
   return s;
 }
 
+// The steps collision.duration holds: duration / dt, rounded.
+std::uint64_t run_steps(const Config& config) {
+  return static_cast<std::uint64_t>(std::llround(config.collision.duration / config.model.time_step));
+}
+
 RunSchedule make_schedule(const Config& config, double initial_energy) {
   RunSchedule schedule;
-  schedule.total_steps = static_cast<std::uint64_t>(std::llround(config.collision.duration / config.model.time_step));
+  schedule.total_steps = run_steps(config);
   schedule.thermo_every = static_cast<std::uint64_t>(config.output.thermo_every);
   for (double t : config.output.snapshot_times) {
     const auto step = static_cast<std::uint64_t>(std::llround(t / config.model.time_step));
@@ -101,7 +110,40 @@ RunSchedule make_schedule(const Config& config, double initial_energy) {
 struct ResumedFrom {
   std::uint64_t step = 0;
   nlohmann::json code;  // the version that wrote the checkpoint (null before checkpoints recorded it)
+  std::vector<std::string> warnings;
 };
+
+// The configuration as a resumed run will read it back from config.toml.
+Config as_recorded(const Config& c) { return read_config_keys(toml::parse(to_toml_text(c))); }
+
+// Why checkpoint `c` (at `path`) cannot continue a run of `config` in `dir`
+// (resume_conflict); `warning` receives a note for a checkpoint without a record.
+std::string conflict_with(const Checkpoint& c, const std::string& path, const std::string& dir, const Config& config,
+                          std::string* warning) {
+  const nlohmann::json record = c.metadata.value("trajectory", nlohmann::json(nullptr));
+  if (!record.is_object()) {
+    if (warning)
+      *warning = fmt::format("{} predates trajectory records: whether config.toml's settings are the ones it was "
+                             "run with cannot be checked (the box and the contact law are)",
+                             path);
+    return "";
+  }
+  const int version = record.value("version", 0);
+  if (version != kTrajectoryVersion)
+    return fmt::format("{} was written under trajectory version {}, this build runs version {} (the law's "
+                       "arithmetic or the checkpoint's contents changed): start the run again",
+                       path, version, kTrajectoryVersion);
+  const std::vector<std::string> differ = trajectory_differences(record, config, "config.toml", "checkpoint.bin");
+  if (!differ.empty())
+    return fmt::format("{} was written by a run of other settings: {}. Set config.toml back, or start a new run "
+                       "(--overwrite)",
+                       path, fmt::join(differ, "; "));
+  const std::string initial = record.value("initial_grains", std::string());
+  const std::string here = file_digest(path_in(dir, "initial.grains"));
+  if (!initial.empty() && !here.empty() && initial != here)
+    return fmt::format("{} is another run's: it did not start from this folder's initial.grains", path);
+  return "";
+}
 
 Simulation start_or_resume(Config& config, const JobOptions& options, RunContext& ctx, ResumedFrom& resumed) {
   const std::string& dir = options.out_dir;
@@ -118,9 +160,23 @@ Simulation start_or_resume(Config& config, const JobOptions& options, RunContext
       throw InputError("checkpoint " + path, "contact law \"" + law + "\"",
                        "does not match config.toml's model.contact = \"" + config.model.contact +
                            "\": a run continues under the law it started with");
+    std::string warning;
+    if (const std::string conflict = conflict_with(c, path, dir, config, &warning); !conflict.empty())
+      throw InputError("--resume", dir, conflict);
+    if (!warning.empty()) resumed.warnings.push_back(warning);
     resumed.step = c.metadata["step"].get<std::uint64_t>();
+    const double checkpoint_time = c.metadata.value("time", 0.0);
+    if (run_steps(config) < resumed.step)
+      throw InputError("collision.duration", format_value(config.collision.duration),
+                       fmt::format("ends before the checkpoint's time, {} s (step {}): a resumed run goes on from it",
+                                   format_value(checkpoint_time), resumed.step));
     resumed.code = c.metadata.value("code", nlohmann::json(nullptr));
     ctx = context_of(c.metadata);
+    // A checkpoint without a record: the next one carries this run's.
+    if (!ctx.trajectory.is_object())
+      ctx.trajectory = trajectory_record(as_recorded(config), file_digest(path_in(dir, "initial.grains")));
+    // What --set changed (duration, threads, output) holds for later resumes too.
+    write_text_atomically(path_in(dir, "config.toml"), to_toml_text(config));
     const Box box{config.collision.box, config.collision.boundary == "periodic"};
     Simulation::Restart restart{resumed.step, std::move(c.reference_positions)};
     restart.dissipated = dissipation_from_json(c.metadata.value("dissipated", nlohmann::json::object()));
@@ -129,7 +185,7 @@ Simulation start_or_resume(Config& config, const JobOptions& options, RunContext
     restart.history = history_from_json(c.metadata.value("history", nlohmann::json::array()));
     return Simulation(std::move(c.particles), box, JkrDtModel(config.material, config.model), config.engine, restart);
   }
-  std::filesystem::create_directories(dir);
+  prepare_new_run_folder(dir, options.overwrite);
   CollisionSetup setup = set_up_collision(config.material, config.collision, config.model);
   ctx.setup = setup_json(setup, config.collision);
   config.collision.box = setup.box.side;
@@ -141,6 +197,7 @@ Simulation start_or_resume(Config& config, const JobOptions& options, RunContext
   ctx.initial_energy = e0.total();
   ctx.initial_kinetic = e0.translational + e0.rotational;
   write_grain_file(path_in(dir, "initial.grains"), state_file_metadata(sim, config.material), sim.particles());
+  ctx.trajectory = trajectory_record(as_recorded(config), file_digest(path_in(dir, "initial.grains")));
   if (config.output.pictures)
     render_by_origin(path_in(dir, "initial.png"), sim.particles(), sim.box(),
                      {static_cast<int>(config.output.image_size), false, "t = 0", {}});
@@ -203,15 +260,29 @@ nlohmann::json analyze_state(const Particles& particles, const Box& box, const C
   return to_json(o);
 }
 
-Config load_run_config(const std::string& run_dir) {
+Config load_run_config(const std::string& run_dir, const std::vector<std::string>& overrides) {
   const std::string path = path_in(run_dir, "config.toml");
   if (!std::filesystem::exists(path))
     throw InputError("--resume", run_dir, "is not a run folder of `dustsim collide`: it has no config.toml");
   if (!std::filesystem::exists(path_in(run_dir, "checkpoint.bin")))
     throw InputError("--resume", run_dir, "has no checkpoint.bin yet: start the run again instead");
-  return load_config(path, {});
+  const Config saved = load_config(path, {});
+  if (overrides.empty()) return saved;
+  const Config c = load_config(path, overrides);
+  const std::vector<std::string> differ = trajectory_differences(c, saved, "--set", "config.toml");
+  if (!differ.empty())
+    throw InputError("--set", fmt::format("{}", fmt::join(overrides, " ")),
+                     fmt::format("changes what the run's trajectory depends on ({}): a resumed run may change only "
+                                 "collision.duration, engine.threads and output.* keys; start a new run for other "
+                                 "settings",
+                                 fmt::join(differ, "; ")));
+  return c;
 }
 
+std::string resume_conflict(const std::string& run_dir, const Config& config, std::string* warning) {
+  const std::string path = path_in(run_dir, "checkpoint.bin");
+  return conflict_with(read_checkpoint(path), path, run_dir, config, warning);
+}
 
 nlohmann::json run_collision_job(const Config& given, const JobOptions& options) {
   const auto wall_start = Clock::now();
@@ -219,7 +290,10 @@ nlohmann::json run_collision_job(const Config& given, const JobOptions& options)
   Config config = given;  // with the box the set-up used
   RunContext ctx;
   ResumedFrom resumed;
+  check_run_length(config);  // before anything is written
   Simulation sim = start_or_resume(config, options, ctx, resumed);
+  for (const std::string& w : resumed.warnings)
+    if (options.warn) options.warn(w);
   ctx.attempt_start = wall_start;
   const double setup_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();
   RunSchedule schedule = make_schedule(config, ctx.initial_energy);
@@ -238,7 +312,10 @@ nlohmann::json run_collision_job(const Config& given, const JobOptions& options)
   if (last.step != sim.steps()) last = without_escaped(thermo_row(sim, schedule.initial_energy), ctx);
   const double run_seconds = std::chrono::duration<double>(Clock::now() - run_start).count();
 
-  const CollisionOutcome outcome = analyze_outcome(sim.particles(), sim.box(), sim.contact_pairs(), ctx.escaped);
+  const ContactList final_contacts = sim.contact_pairs();
+  CollisionOutcome outcome = analyze_outcome(sim.particles(), sim.box(), final_contacts, ctx.escaped);
+  ctx.touched = ctx.touched || clusters_touch(sim.particles(), final_contacts);
+  if (!ctx.touched) outcome.outcome = kNoContact;
   write_final_files(dir, config, sim, outcome);
   nlohmann::json result = to_json(outcome);
   result["energies"] = {{"kinetic_translational", last.kinetic_translational},
@@ -258,6 +335,8 @@ nlohmann::json run_collision_job(const Config& given, const JobOptions& options)
   result["v_sound"] = sound_speed_json(config.material, result["clusters"]);
   if (sim.books_losses()) result["dissipated"] = to_json(sim.dissipated());
   result["resumed_from_step"] = resumed.step;
+  result["trajectory_digest"] = ctx.trajectory.value("digest", std::string());
+  if (!resumed.warnings.empty()) result["warnings"] = resumed.warnings;
   if (options.resume) result["resumed_from_code"] = resumed.code;
   result["neighbor_builds"] = sim.neighbors().builds();
   result["threads"] = sim.threads();

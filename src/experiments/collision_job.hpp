@@ -33,6 +33,12 @@ struct JobOptions {
   // calling thread): true stops the run as SIGINT does (checkpoint, Interrupted).
   // For callers that keep their own signal handling (the Python module).
   std::function<bool()> stop_requested = {};
+  // A new run in a folder that holds another run's files removes them first
+  // (else it is refused: run_folder.hpp).
+  bool overwrite = false;
+  // Called with a warning the caller should show (a resumed checkpoint that
+  // predates trajectory records); the warnings are in results.json too.
+  std::function<void(const std::string&)> warn = {};
 };
 
 // Runs the collision and returns the results JSON (also written to results.json).
@@ -43,8 +49,19 @@ struct JobOptions {
 // is kept).
 nlohmann::json run_collision_job(const Config& config, const JobOptions& options);
 
-// The configuration a run folder was started with (its config.toml).
-Config load_run_config(const std::string& run_dir);
+// The configuration a run folder was started with (its config.toml), with
+// `overrides` (key=value, as --set) laid over it: only keys that do not
+// determine the trajectory (run_identity.hpp: collision.duration,
+// engine.threads, output.*) may change; any other that changes is an
+// InputError naming it.
+Config load_run_config(const std::string& run_dir, const std::vector<std::string>& overrides = {});
+
+// Why the checkpoint in `run_dir` cannot continue a run of `config`: the
+// trajectory keys that differ, another law/format version, another initial
+// state than the folder's initial.grains; "" if it can. Old checkpoints
+// without a trajectory record pass (`warning` says so). Throws InputError for
+// an unreadable checkpoint.
+std::string resume_conflict(const std::string& run_dir, const Config& config, std::string* warning = nullptr);
 
 // The analysis of a state with its contacts (state_contacts): outcome JSON,
 // plus pictures and dumps into out_dir if not empty (the material gives the

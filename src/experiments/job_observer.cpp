@@ -39,6 +39,7 @@ bool JobObserver::on_settle_check(Simulation& sim) {
   if (!sim.box().periodic) take_out_escaped(sim);
   const bool before = tracker_.settled();
   const ContactList contacts = sim.contact_pairs();
+  ctx_.touched = ctx_.touched || clusters_touch(sim.particles(), contacts);
   const double remaining = static_cast<double>(total_ - std::min(total_, sim.steps())) * sim.time_step();
   EscapedCensus census;
   for (const EscapedFragment& e : ctx_.escaped) {
@@ -50,8 +51,10 @@ bool JobObserver::on_settle_check(Simulation& sim) {
   settle_log_.append(settle_csv(sample));
   ctx_.settle = tracker_.state();
   const bool now_settled = !before && tracker_.settled();
-  if (now_settled && !tracker_.settings().stop)
+  if (now_settled && !tracker_.settings().stop) {
     ctx_.at_settle = summary_json(analyze_outcome(sim.particles(), sim.box(), contacts, ctx_.escaped), sim);
+    if (!ctx_.touched) ctx_.at_settle["outcome"] = kNoContact;
+  }
   return now_settled && tracker_.settings().stop;
 }
 
@@ -102,6 +105,11 @@ void JobObserver::on_snapshot(const Simulation& sim, double time) {
 }
 
 void JobObserver::on_poll(const Simulation& sim) {
+  // Clusters that meet stay in contact far longer than a poll's kPollSteps
+  // steps (at 5 m/s they move one grain radius, 0.76 um, in 150 ns: 3000 steps
+  // of 50 ps); only a lone grain pair's rebound of a few ns, the clusters'
+  // one touch, could fall between two polls.
+  if (!ctx_.touched) ctx_.touched = clusters_touch(sim.particles(), sim.contact_pairs());
   int sig = interrupt_signal();
   if (sig == 0 && options_.stop_requested && options_.stop_requested()) sig = SIGINT;
   if (sig != 0) {

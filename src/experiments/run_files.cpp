@@ -151,6 +151,8 @@ void save_checkpoint(const std::string& dir, const Simulation& sim, const Materi
   c.metadata["escaped_energy"] = ctx.escaped_energy;
   c.metadata["threads"] = sim.threads();
   c.metadata["code"] = version_json();
+  c.metadata["trajectory"] = ctx.trajectory;
+  c.metadata["touched"] = ctx.touched;
   const std::optional<double> wall = ctx.wall_seconds();
   c.metadata["wall_seconds"] = wall ? nlohmann::json(*wall) : nlohmann::json(nullptr);
   if (const HistoryForces* h = sim.history()) c.metadata["history"] = history_to_json(h->entries());
@@ -178,6 +180,8 @@ RunContext context_of(const nlohmann::json& m) {
   ctx.escaped_energy = m.value("escaped_energy", 0.0);
   const nlohmann::json wall = m.value("wall_seconds", nlohmann::json(nullptr));
   ctx.wall_before = wall.is_number() ? std::optional<double>(wall.get<double>()) : std::nullopt;
+  ctx.trajectory = m.value("trajectory", nlohmann::json(nullptr));
+  ctx.touched = m.value("touched", true);
   return ctx;
 }
 

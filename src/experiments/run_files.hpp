@@ -70,6 +70,12 @@ struct RunContext {
   // that a run continued over several attempts can state its whole cost.
   std::optional<double> wall_before = 0.0;
   std::chrono::steady_clock::time_point attempt_start = std::chrono::steady_clock::now();
+  // What determines the trajectory (run_identity.hpp), carried by every checkpoint.
+  nlohmann::json trajectory = nullptr;
+  // Whether grains of the two clusters have touched (a contact between them at
+  // a poll, every kPollSteps steps at most): a run in which they never did has
+  // the outcome "no contact". Checkpoints that predate it count as touched.
+  bool touched = false;
 
   // The seconds of every attempt so far, or none if an earlier one's are unknown.
   std::optional<double> wall_seconds() const {

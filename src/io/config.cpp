@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+#include <filesystem>
 #include <sstream>
+#include <system_error>
 
 #include "contact/derived_constants.hpp"
 #include "core/error.hpp"
@@ -67,7 +70,17 @@ void check_config(const Config& c) {
   check_key_limits(c);
   check_partner_keys(c.collision);
   check_time_step(c.material, c.model, c.collision.speed);
+  check_run_length(c);
   check_settle_window(c);
+}
+
+void check_run_length(const Config& c) {
+  // The steps a collision takes: duration / dt, rounded (make_schedule).
+  if (std::llround(c.collision.duration / c.model.time_step) == 0)
+    throw InputError("collision.duration", format_value(c.collision.duration),
+                     fmt::format("is less than half a time step (model.time_step = {} s): the run would take no "
+                                 "step, and a collision that never happened has no outcome",
+                                 format_value(c.model.time_step)));
 }
 
 void check_settle_window(const Config& c) {
@@ -150,6 +163,15 @@ std::string to_toml_text(const Config& c) {
 nlohmann::json to_json(const Config& c) { return keys_to_json(c); }
 
 toml::table read_toml_file(const std::string& path) {
+  // A folder opens and reads as nothing, and an empty file parses as an empty
+  // table: either would run on the defaults without a word.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError("config file " + path, "a folder", "a TOML file is expected here, not a folder");
+  if (!std::filesystem::exists(path, ec)) throw InputError("config file", path, "does not exist");
+  if (std::filesystem::is_regular_file(path, ec) && std::filesystem::file_size(path, ec) == 0 && !ec)
+    throw InputError("config file " + path, "an empty file",
+                     "a TOML file with at least one key is expected (with none, every key would take its default)");
   try {
     return toml::parse_file(path);
   } catch (const toml::parse_error& e) {

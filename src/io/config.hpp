@@ -73,6 +73,9 @@ double max_safe_time_step(const Material& material, double speed);
 // Throws InputError (model.time_step) if dt exceeds it at this relative speed,
 // unless model.allow_large_time_step: collisions, `pair`, `vfrag`.
 void check_time_step(const Material& material, const ModelSettings& model, double speed);
+// Throws InputError (collision.duration) for a run of zero steps (a duration
+// below half a time step).
+void check_run_length(const Config& c);
 // Throws InputError (run.settle_window) for a window shorter than ten contact
 // times, or longer than the run while run.stop_when_settled is on.
 void check_settle_window(const Config& c);

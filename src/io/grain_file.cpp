@@ -6,8 +6,10 @@
 #include <numeric>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <system_error>
 #include <vector>
 
 #include <zlib.h>
@@ -84,6 +86,9 @@ std::string gunzip(const std::string& path) {
 }  // namespace
 
 GrainFile read_grain_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError("grain file " + path, "a folder", "a grain file is expected here, not a folder");
   if (gzipped(path)) {
     std::istringstream in(gunzip(path));
     return read_grain_stream(in, path);

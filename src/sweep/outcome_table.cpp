@@ -36,6 +36,7 @@ struct RunOutcome {
   double grain_mass = 0.0;           // [kg]
   double filling_factor_a = 0.0, filling_factor_b = 0.0, radius_a = 0.0, radius_b = 0.0;
   bool sticking = false;             // outcome "sticking": X = (N1 - N2) / 2N > kStickingThreshold
+  bool no_contact = false;           // outcome "no contact": the clusters never touched
   double m1 = 0.0, m2 = 0.0;         // N1 / 2N, N2 / 2N: equal grains, so mass fractions
   double largest_over_larger = 0.0;  // N1 / N_larger
   double growth_efficiency = 0.0;    // (N1 - N_larger) / N_smaller (analysis/outcome.hpp, partner_growth)
@@ -121,7 +122,12 @@ RunOutcome run_outcome(const StudyRun& run, const std::string& conditions) {
   o.filling_factor_b = clusters.at(1).at("filling_factor").get<double>();
   o.radius_a = clusters.at(0).at("radius").get<double>();
   o.radius_b = clusters.at(1).at("radius").get<double>();
-  o.sticking = r.at("outcome").get<std::string>() == "sticking";
+  const std::string outcome = r.at("outcome").get<std::string>();
+  if (outcome != "sticking" && outcome != "fragmentation" && outcome != kNoContact)
+    throw std::invalid_argument("outcome \"" + outcome + "\" is none of \"sticking\", \"fragmentation\", \"" +
+                                kNoContact + "\"");
+  o.sticking = outcome == "sticking";
+  o.no_contact = outcome == kNoContact;
   const double two_n = static_cast<double>(std::max<std::size_t>(o.grains, 1));
   o.m1 = static_cast<double>(r.at("n1").get<std::size_t>()) / two_n;
   o.m2 = static_cast<double>(r.at("n2").get<std::size_t>()) / two_n;
@@ -210,6 +216,7 @@ OutcomeRow row_of_b(const std::vector<const RunOutcome*>& runs, const SizeBins& 
   row.radius_a = mean_of(runs, [](const RunOutcome& r) { return r.radius_a; });
   row.radius_b = mean_of(runs, [](const RunOutcome& r) { return r.radius_b; });
   row.sticking_probability = mean_of(runs, [](const RunOutcome& r) { return r.sticking ? 1.0 : 0.0; });
+  row.no_contact_probability = mean_of(runs, [](const RunOutcome& r) { return r.no_contact ? 1.0 : 0.0; });
   std::vector<double> m1, m2, over_larger, efficiency;
   for (const RunOutcome* r : runs) {
     m1.push_back(r->m1);
@@ -318,6 +325,8 @@ OutcomeRow average_over_b(const std::vector<OutcomeRow>& rows, const SizeBins& b
   std::vector<const OutcomeRow*> all;
   for (const OutcomeRow& r : rows) all.push_back(&r);
   avg.sticking_probability = weighted_mean_of(rows, w, [](const OutcomeRow& r) { return r.sticking_probability; });
+  avg.no_contact_probability =
+      weighted_mean_of(rows, w, [](const OutcomeRow& r) { return r.no_contact_probability; });
   avg.m1 = mixture_of(all, w, [](const OutcomeRow& r) { return r.m1; });
   avg.m2 = mixture_of(all, w, [](const OutcomeRow& r) { return r.m2; });
   avg.largest_over_larger = mixture_of(all, w, [](const OutcomeRow& r) { return r.largest_over_larger; });

@@ -51,6 +51,7 @@ struct OutcomeRow {
   double filling_factor_a = 0.0, filling_factor_b = 0.0;  // the partners' initial mean local filling factors
   double radius_a = 0.0, radius_b = 0.0;                  // the partners' initial bounding radii [m]
   double sticking_probability = 0.0;    // fraction of runs with outcome "sticking" (X > 0.15)
+  double no_contact_probability = 0.0;  // fraction of runs with outcome "no contact" (the clusters never touched)
   MeanStdev m1, m2;                     // largest and second-largest fragment masses over M
   MeanStdev largest_over_larger;        // N1 / N_larger: the largest fragment's mass over the larger partner's
   MeanStdev growth_efficiency;          // (N1 - N_larger) / N_smaller (Wada et al. 2013)

@@ -75,6 +75,8 @@ const std::vector<Column>& columns() {
          [](const OutcomeRow& r) { return json(r.radius_b); }},
         {"sticking_probability", "1", "fraction of runs with outcome sticking, X = (N1 - N2)/(2N) > 0.15",
          [](const OutcomeRow& r) { return json(r.sticking_probability); }},
+        {"no_contact_probability", "1", "fraction of runs with outcome \"no contact\" (the clusters never touched)",
+         [](const OutcomeRow& r) { return json(r.no_contact_probability); }},
     };
     add_mean_stdev(c, "m1_fraction", "1", "the largest fragment's mass over M", &OutcomeRow::m1, false);
     add_mean_stdev(c, "m2_fraction", "1", "the second-largest fragment's mass over M", &OutcomeRow::m2, false);

@@ -1,9 +1,12 @@
 #include "sweep/study_results.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 
 #include "core/error.hpp"
@@ -35,6 +38,53 @@ std::string slug_part(const std::string& key, const nlohmann::json& value) {
 }
 
 }  // namespace
+
+std::string run_results_problem(const std::string& path, nlohmann::json* out) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return "absent";
+  if (fs::is_directory(path, ec)) return "is a folder, not a file";
+  std::ifstream in(path);
+  if (!in) return "cannot be read";
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) return "is empty";
+  nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded()) return "is not valid JSON";
+  if (!j.is_object()) return "is not a JSON object";
+  const auto lacks = [](const nlohmann::json& o, const char* key, auto is) {
+    return !o.is_object() || !o.contains(key) || !is(o[key]);
+  };
+  const auto is_count = [](const nlohmann::json& v) { return v.is_number_unsigned(); };
+  const auto is_number = [](const nlohmann::json& v) { return v.is_number(); };
+  const auto is_array = [](const nlohmann::json& v) { return v.is_array(); };
+  const auto is_text = [](const nlohmann::json& v) { return v.is_string(); };
+  // What load_study_results and the report read (the outcome table checks its own keys, naming the file).
+  for (const char* key : {"n1", "n2"})
+    if (lacks(j, key, is_count)) return fmt::format("\"{}\" is not a count of grains", key);
+  for (const char* key : {"n_s", "x", "filling_factor"})
+    if (lacks(j, key, is_number)) return fmt::format("\"{}\" is not a number", key);
+  if (lacks(j, "outcome", is_text)) return "\"outcome\" is not text";
+  if (lacks(j, "fragment_sizes", is_array)) return "\"fragment_sizes\" is not an array";
+  if (lacks(j, "clusters", is_array) || j["clusters"].size() != 2) return "\"clusters\" is not the two clusters";
+  if (!j.contains("config") || lacks(j["config"], "collision", [](const nlohmann::json& v) { return v.is_object(); }))
+    return "has no \"config\" with its [collision] settings";
+  const nlohmann::json& c = j["config"]["collision"];
+  for (const char* key : {"grains", "seed"})
+    if (lacks(c, key, is_count)) return fmt::format("config.collision.{} is not a count", key);
+  for (const char* key : {"speed", "impact_parameter"})
+    if (lacks(c, key, is_number)) return fmt::format("config.collision.{} is not a number", key);
+  if (out) *out = std::move(j);
+  return "";
+}
+
+void check_damaged(const StudyResults& study, const std::string& study_dir, bool skip) {
+  if (study.damaged.empty() || skip) return;
+  std::string list;
+  for (const DamagedRun& d : study.damaged) list += (list.empty() ? "" : "; ") + d.path + " " + d.why;
+  throw InputError("study folder", study_dir,
+                   fmt::format("{} of {} jobs have damaged results ({}): run `dustsim sweep` on the folder again to "
+                               "redo them, or pass --skip-damaged to leave them out",
+                               study.damaged.size(), study.jobs, list));
+}
 
 StudyResults load_study_results(const std::string& study_dir) {
   std::ifstream in(fs::path(study_dir) / "manifest.json");
@@ -81,10 +131,14 @@ StudyResults load_study_results(const std::string& study_dir) {
     }
     ++variant->jobs;
 
-    std::ifstream r(fs::path(study_dir) / "jobs" / job["id"].get<std::string>() / "results.json");
-    if (!r) continue;
-    nlohmann::json j = nlohmann::json::parse(r, nullptr, false);
-    if (j.is_discarded() || !j.contains("config")) continue;
+    const std::string id = job["id"].get<std::string>();
+    nlohmann::json j;
+    const std::string problem = run_results_problem((fs::path(study_dir) / "jobs" / id / "results.json").string(), &j);
+    if (problem == "absent") continue;
+    if (!problem.empty()) {
+      s.damaged.push_back({id, "jobs/" + id + "/results.json", problem});
+      continue;
+    }
     const auto& c = j["config"]["collision"];
     s.runs.push_back({job["id"].get<std::string>(), label, c["grains"].get<std::size_t>(), c["speed"].get<double>(),
                       c["impact_parameter"].get<double>(), c["seed"].get<std::uint64_t>(),

@@ -34,15 +34,34 @@ struct StudyVariant {
   std::size_t jobs = 0;               // in the manifest
 };
 
+// A job's results.json that is there but cannot be used: unreadable, not
+// JSON, or without what a collision's results hold.
+struct DamagedRun {
+  std::string job;
+  std::string path;  // relative to the study folder: jobs/<id>/results.json
+  std::string why;
+};
+
 struct StudyResults {
   nlohmann::json manifest;
   std::size_t jobs = 0;               // in the manifest
   std::vector<StudyRun> runs;         // those with results, in manifest order
   Config base;                        // the settings every job shares
   std::vector<StudyVariant> variants; // in the manifest's order (one, label "", if nothing else varies)
+  std::vector<DamagedRun> damaged;    // results.json files there but unusable, in manifest order
 };
 
-// Throws InputError if STUDY has no readable manifest.json.
+// Why the results.json at `path` is not a finished collision's results: ""
+// if it is (then `out`, if given, holds it); "absent" if there is none.
+std::string run_results_problem(const std::string& path, nlohmann::json* out = nullptr);
+
+// Throws InputError naming every damaged results.json of `study` (found by
+// load_study_results) unless `skip`: the report and the outcome table would
+// silently leave those jobs out.
+void check_damaged(const StudyResults& study, const std::string& study_dir, bool skip);
+
+// Throws InputError if STUDY has no readable manifest.json. Damaged
+// results.json files are listed, not read (StudyResults::damaged).
 StudyResults load_study_results(const std::string& study_dir);
 
 }  // namespace dustsim

@@ -23,6 +23,7 @@
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
 #include "io/json_report.hpp"
+#include "sweep/study_results.hpp"
 
 namespace dustsim {
 
@@ -33,7 +34,9 @@ std::string job_dir(const std::string& study_dir, const StudyJob& job) {
 }
 
 bool job_finished(const std::string& study_dir, const StudyJob& job) {
-  return fs::exists(fs::path(job_dir(study_dir, job)) / "results.json");
+  // A results.json that is damaged (unreadable, not a collision's results) is
+  // not a finished job: the sweep redoes it.
+  return run_results_problem((fs::path(job_dir(study_dir, job)) / "results.json").string()).empty();
 }
 
 namespace {
@@ -123,6 +126,13 @@ std::optional<Config> resumable(const std::string& dir, Config job_config, std::
     return std::nullopt;
   }
   try {
+    // A checkpoint of other settings or another initial state than the
+    // folder's (run_identity.hpp) is not this job's.
+    std::string warning;
+    if (const std::string conflict = resume_conflict(dir, saved, &warning); !conflict.empty()) {
+      why = conflict;
+      return std::nullopt;
+    }
     const Checkpoint c = read_checkpoint((folder / "checkpoint.bin").string());
     const nlohmann::json code = c.metadata.value("code", nlohmann::json(nullptr));
     if (code != version_json())

@@ -2,10 +2,12 @@
 // Runs a study's jobs into a study folder, resumably:
 //   STUDY/manifest.json        what the folder is for (checked on every rerun)
 //   STUDY/jobs/<id>/           one collision run folder per job (see collision_job.hpp)
-// A job is finished when its results.json exists (written atomically, last).
-// A job folder without it is from an interrupted attempt: the job continues
-// from its checkpoint.bin if that is a checkpoint of the same job (its
-// config.toml matches), else it is redone from scratch; a job that failed
+// A job is finished when its results.json exists (written atomically, last)
+// and reads as a collision's results (a damaged one is redone). A job folder
+// without it is from an interrupted attempt: the job continues from its
+// checkpoint.bin if that is a checkpoint of the same job (its config.toml
+// matches, and the checkpoint's trajectory record: run_identity.hpp), else it
+// is redone from scratch; a job that failed
 // (error.txt) is redone from scratch. SIGINT/SIGTERM (with
 // install_interrupt_handlers()) checkpoint the running jobs and start no more.
 // Each job is claimed while it runs (STUDY/locks/<id>.lock, flock): a job that

@@ -115,6 +115,40 @@ check 2 '--steps = -1: must be >= 0' 'run' 'nan.grains' '--steps' '-1'
 check 2 'impact offset must be in [0, 2 R)' 'pair' '--v' '1' '--b' '-1e-7'
 check 109 'The following argument was not expected' 'pair' '--v' '1' '--bogus'
 check 104 'Could not convert' 'pair' '--v' 'fast'
+# Files and folders are what they claim: a folder or an empty file where a
+# configuration, study or grain file belongs is an error naming the path.
+mkdir -p a-folder
+: > empty.toml
+check 2 'config file a-folder = a folder: a TOML file is expected here' 'material' '--config' 'a-folder'
+check 2 'config file empty.toml = an empty file' 'material' '--config' 'empty.toml'
+check 2 'config file = missing.toml: does not exist' 'collide' '--config' 'missing.toml'
+check 2 'config file a-folder = a folder' 'sweep' 'a-folder' '--out' 's4'
+check 2 'config file empty.toml = an empty file' 'sweep' 'empty.toml' '--out' 's5'
+check 2 'grain file a-folder = a folder' 'analyze' 'a-folder'
+# No verdict without a collision: a run of zero steps is refused before anything is written.
+check 2 'collision.duration = 1e-12: is less than half a time step' 'collide' '--set' 't_end=1e-12' '--set' 'run.stop_when_settled=false' '--out' 'zero'
+[ -z "$(ls -A zero 2>/dev/null)" ] || { echo "FAIL: a refused zero-step run wrote $(ls zero)"; failures=$((failures + 1)); }
+
+# A run folder holds one run: a second run into it is refused (the first's
+# results kept) unless --overwrite removes the first's files.
+tiny=(--set n=60 --set phi=0.15 --set v=1 --set t_end=1e-7 --set run.stop_when_settled=false
+      --set output.pictures=false --set output.dumps=false --set checkpoint_every=1000 --quiet)
+if ! "$dustsim" collide "${tiny[@]}" --out ow > /dev/null 2>&1; then
+  echo "FAIL: the tiny run for the run-folder cases failed"
+  failures=$((failures + 1))
+fi
+cp ow/results.json ow-results.json
+check 2 "--out = ow: holds another run's files (checkpoint.bin, config.toml" 'collide' "${tiny[@]}" '--set' 'seed=3' '--out' 'ow'
+cmp -s ow/results.json ow-results.json || { echo "FAIL: a refused run changed the folder's results.json"; failures=$((failures + 1)); }
+check 2 '--overwrite do not apply' 'collide' '--resume' 'ow' '--overwrite'
+check 2 'collision.speed = 3 (--set), 1 (config.toml)' 'collide' '--resume' 'ow' '--set' 'v=3'
+# The clusters never met in this run: its outcome says so.
+grep -q '"outcome": "no contact"' ow/results.json || { echo "FAIL: clusters that never touched: $(grep '"outcome"' ow/results.json)"; failures=$((failures + 1)); }
+if ! "$dustsim" collide "${tiny[@]}" --set seed=3 --set checkpoint_every=0 --out ow --overwrite > /dev/null 2>&1 ||
+   [ -e ow/checkpoint.bin ] || ! grep -q '"seed": 3' ow/results.json; then
+  echo "FAIL: --overwrite did not replace the earlier run (its checkpoint.bin must go too)"
+  failures=$((failures + 1))
+fi
 
 echo "$count bad inputs, $failures failures"
 [ "$failures" -eq 0 ]

@@ -13,6 +13,7 @@
 #include "core/interrupt.hpp"
 #include "experiments/collision_job.hpp"
 #include "experiments/run_files.hpp"
+#include "io/checkpoint.hpp"
 #include "io/grain_file.hpp"
 #include "generate/collision_setup.hpp"
 #include "support/temp_path.hpp"
@@ -430,4 +431,135 @@ TEST(CollisionJob, JkrDtStatesCarryTheirContacts) {
 }
 
 }  // namespace
+}  // namespace dustsim
+
+namespace dustsim {
+
+// The run folder as a contract (docs/robustness.md, "Run folders").
+namespace {
+
+// A short job with checkpoints every 1000 steps: 3000 steps of 50 ps, the
+// clusters still apart at 1 m/s (they first touch near 3 us).
+Config folder_job(std::uint64_t seed) {
+  Config c;
+  c.collision = small(1.0, 60);
+  c.collision.filling_factor = 0.15;  // 60 grains inside the reference's volume fraction
+  c.collision.seed = seed;
+  c.collision.duration = 1.5e-7;
+  c.run.stop_when_settled = false;
+  c.output.pictures = false;
+  c.output.dumps = false;
+  c.output.checkpoint_every = 1000;
+  return c;
+}
+
+// The InputError message of `f`, or "" if it throws none.
+template <class F>
+std::string input_error_of(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(RunFolder, AnotherRunsFolderIsRefusedUnlessOverwritten) {
+  const test::ScratchDir dir("folder-overwrite");
+  run_collision_job(folder_job(1), {dir.path(), false, {}});
+  const std::string before = read_all(dir / "results.json");
+  ASSERT_TRUE(std::filesystem::exists(dir / "checkpoint.bin"));
+  Config other = folder_job(3);
+  other.output.checkpoint_every = 0;
+  const std::string why = input_error_of([&] { run_collision_job(other, {dir.path(), false, {}}); });
+  EXPECT_NE(why.find("holds another run's files"), std::string::npos) << why;
+  EXPECT_NE(why.find("--overwrite"), std::string::npos) << why;
+  EXPECT_EQ(read_all(dir / "results.json"), before);  // nothing lost
+  JobOptions overwrite{dir.path(), false, {}};
+  overwrite.overwrite = true;
+  const nlohmann::json r = run_collision_job(other, overwrite);
+  EXPECT_EQ(r.at("config").at("collision").at("seed"), 3);
+  // The old run's checkpoint went with its other files: a later --resume cannot bring seed 1 back.
+  EXPECT_FALSE(std::filesystem::exists(dir / "checkpoint.bin"));
+}
+
+TEST(RunFolder, ResumeRefusesAnotherRunsCheckpointAndEditedSettings) {
+  const test::ScratchDir a("folder-a"), b("folder-b");
+  run_collision_job(folder_job(1), {a.path(), false, {}});
+  run_collision_job(folder_job(2), {b.path(), false, {}});
+  const std::string own = read_all(a / "checkpoint.bin");
+  std::filesystem::copy_file(b / "checkpoint.bin", a / "checkpoint.bin",
+                             std::filesystem::copy_options::overwrite_existing);
+  std::string why = input_error_of([&] { run_collision_job(load_run_config(a.path()), {a.path(), true, {}}); });
+  EXPECT_NE(why.find("collision.seed = 1 (config.toml), 2 (checkpoint.bin)"), std::string::npos) << why;
+  {
+    std::ofstream back(a / "checkpoint.bin", std::ios::binary);
+    back << own;
+  }
+  // config.toml edited (the speed, the time step): refused, naming the key.
+  Config edited = load_run_config(a.path());
+  edited.collision.speed = 10.0;
+  edited.model.time_step = 2.5e-11;
+  why = input_error_of([&] { run_collision_job(edited, {a.path(), true, {}}); });
+  EXPECT_NE(why.find("collision.speed = 10 (config.toml), 1 (checkpoint.bin)"), std::string::npos) << why;
+  EXPECT_NE(why.find("model.time_step"), std::string::npos) << why;
+  // --set beside --resume: the trajectory's keys are refused, the duration and threads may change.
+  why = input_error_of([&] { load_run_config(a.path(), {"v=3"}); });
+  EXPECT_NE(why.find("collision.speed = 3 (--set), 1 (config.toml)"), std::string::npos) << why;
+  const Config longer = load_run_config(a.path(), {"t_end=2e-7", "threads=2"});
+  const nlohmann::json r = run_collision_job(longer, {a.path(), true, {}});
+  EXPECT_EQ(r.at("steps").get<std::uint64_t>(), 4000u);
+  EXPECT_EQ(load_run_config(a.path()).collision.duration, 2e-7);  // config.toml keeps the extension
+  why = input_error_of([&] { run_collision_job(load_run_config(a.path(), {"t_end=5e-8"}), {a.path(), true, {}}); });
+  EXPECT_NE(why.find("ends before the checkpoint's time"), std::string::npos) << why;
+}
+
+TEST(RunFolder, CheckpointWithoutRecordResumesWithAWarning) {
+  const test::ScratchDir whole("folder-whole"), old("folder-old");
+  const nlohmann::json ref = run_collision_job(folder_job(1), {whole.path(), false, {}});
+  JobOptions stop{old.path(), false, {}, [] { return true; }};
+  EXPECT_THROW(run_collision_job(folder_job(1), stop), Interrupted);
+  // As a checkpoint written before trajectory records existed.
+  Checkpoint c = read_checkpoint(old / "checkpoint.bin");
+  ASSERT_TRUE(c.metadata.contains("trajectory"));
+  c.metadata.erase("trajectory");
+  c.metadata.erase("touched");
+  write_checkpoint(old / "checkpoint.bin", c);
+  std::vector<std::string> warnings;
+  JobOptions resume{old.path(), true, {}};
+  resume.warn = [&](const std::string& w) { warnings.push_back(w); };
+  const nlohmann::json r = run_collision_job(load_run_config(old.path()), resume);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("predates trajectory records"), std::string::npos) << warnings[0];
+  EXPECT_EQ(r.at("warnings").size(), 1u);
+  EXPECT_EQ(read_all(whole / "final.grains"), read_all(old / "final.grains"));
+  // Undigested: whether the clusters touched before it is unknown, so no "no contact" claim.
+  EXPECT_NE(r.at("outcome"), kNoContact);
+}
+
+TEST(RunFolder, ZeroStepsAreRefusedAndAMissIsNoContact) {
+  const test::ScratchDir dir("folder-zero");
+  Config c = folder_job(1);
+  c.collision.duration = 1e-12;
+  const std::string why = input_error_of([&] { run_collision_job(c, {dir.path(), false, {}}); });
+  EXPECT_NE(why.find("collision.duration = 1e-12: is less than half a time step"), std::string::npos) << why;
+  EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
+  // 3000 steps at 1 m/s: the clusters never meet.
+  const nlohmann::json r = run_collision_job(folder_job(1), {dir.path(), false, {}});
+  EXPECT_EQ(r.at("outcome"), kNoContact);
+}
+
+TEST(RunFolder, ClustersThatMeetAreNotNoContact) {
+  const test::ScratchDir dir("folder-meet");
+  Config c = folder_job(1);
+  c.collision.speed = 10.0;
+  c.collision.duration = 8e-7;
+  c.output.checkpoint_every = 0;
+  const nlohmann::json r = run_collision_job(c, {dir.path(), false, {}});
+  EXPECT_NE(r.at("outcome"), kNoContact);
+  EXPECT_GT(r.at("contacts").get<std::size_t>(), 0u);
+}
+
 }  // namespace dustsim

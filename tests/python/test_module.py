@@ -14,6 +14,7 @@ import shutil
 import signal
 import subprocess
 import sys
+import tempfile
 import threading
 import time
 
@@ -163,6 +164,38 @@ def test_interrupt_and_resume():
         check(str(e) == "stop here", "an exception in the callback stops the run and reaches the caller")
 
 
+def test_run_folder():
+    # A miss in time: 2000 steps at 1 m/s, the clusters never meet.
+    tiny = {"collision": {"grains": 60, "filling_factor": 0.15, "speed": 1.0, "duration": 1e-7},
+            "run": {"stop_when_settled": False}, "output": {"pictures": False, "dumps": False}}
+    out = WORK / "folder"
+    r = dustsim.collide(tiny, out=out)
+    check(r["outcome"] == "no contact", f"clusters that never touched: outcome {r['outcome']!r}")
+    before = (out / "results.json").read_text()
+    try:
+        dustsim.collide(tiny, out=out, set="seed=3")
+        check(False, "a folder holding another run is refused")
+    except dustsim.InputError as e:
+        check("holds another run's files" in str(e) and (out / "results.json").read_text() == before,
+              f"a folder holding another run is refused, its results kept: {e}")
+    r = dustsim.collide(tiny, out=out, set="seed=3", overwrite=True)
+    check(r["config"]["collision"]["seed"] == 3, "overwrite=True replaces the earlier run")
+    # A failed run into a temporary folder leaves none behind.
+    temp = pathlib.Path(tempfile.gettempdir())
+    made_before = set(temp.glob("dustsim-collide-*"))
+    try:
+        dustsim.collide({"collision": {"duration": 1e-12}})
+        check(False, "zero steps are refused")
+    except dustsim.InputError as e:
+        check("less than half a time step" in str(e), f"zero steps are refused: {e}")
+    check(set(temp.glob("dustsim-collide-*")) == made_before, "a failed collide(out=None) leaves no temporary folder")
+    try:
+        dustsim.collide(config=str(WORK))
+        check(False, "a folder as the configuration file is refused")
+    except dustsim.InputError as e:
+        check("a folder" in str(e) and str(WORK) in str(e), f"a folder as the configuration file is named: {e}")
+
+
 def test_load_study():
     study = WORK / "study"
     for v in (3.0, 6.0):
@@ -241,7 +274,7 @@ def test_examples():
 
 
 for test in (test_material, test_grow, test_errors, test_collide_and_load, test_gil_released,
-             test_interrupt_and_resume, test_load_study, test_read_table, test_examples):
+             test_interrupt_and_resume, test_run_folder, test_load_study, test_read_table, test_examples):
     print(f"-- {test.__name__}")
     test()
 

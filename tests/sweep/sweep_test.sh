@@ -7,7 +7,8 @@
 #     mpirun exists: the same results as one process;
 #  4. a job stopped midway (SIGKILL, and SIGTERM) continues from its
 #     checkpoint on the rerun and ends with the uninterrupted run's state;
-#  5. a second sweep of a folder leaves the job the first is running to it.
+#  5. a second sweep of a folder leaves the job the first is running to it;
+#  and a damaged results.json is named by report and table, and redone by sweep.
 # Usage: sweep_test.sh DUSTSIM WORK_DIR SOURCE_DIR
 set -euo pipefail
 dustsim=$1
@@ -40,6 +41,32 @@ grep -q '"v_frag"' "$work/one/report/constants.json" || fail "constants.json lac
 "$dustsim" sweep "$study" --out "$work/one" --json > "$work/rerun.json"
 grep -q '"skipped": 8' "$work/rerun.json" || fail "a rerun of a finished study should skip all 8 jobs: $(cat "$work/rerun.json")"
 expected=$(fingerprint "$work/one")
+
+# 1b. A damaged results.json (garbage, empty, a field of the wrong type) is
+# named by report and table (exit 2, unless --skip-damaged), and a sweep redoes that job.
+for damage in garbage empty wrong-type; do
+  cp -r "$work/one" "$work/damaged-$damage"
+  job=$(ls "$work/damaged-$damage/jobs" | head -1)
+  results="$work/damaged-$damage/jobs/$job/results.json"
+  case $damage in
+    garbage) printf 'not json {' > "$results" ;;
+    empty) : > "$results" ;;
+    wrong-type) sed -i 's/"n1": [0-9]*/"n1": "many"/' "$results" ;;
+  esac
+  for cmd in report table; do
+    status=0
+    "$dustsim" $cmd "$work/damaged-$damage" > "$work/damaged.log" 2>&1 || status=$?
+    [ "$status" -eq 2 ] || fail "$cmd with a $damage results.json: exit $status, expected 2: $(cat "$work/damaged.log")"
+    grep -q "jobs/$job/results.json" "$work/damaged.log" || fail "$cmd does not name the damaged file: $(cat "$work/damaged.log")"
+  done
+  "$dustsim" report "$work/damaged-$damage" --skip-damaged --no-figures > "$work/damaged.log" 2>&1 ||
+    fail "report --skip-damaged: $(cat "$work/damaged.log")"
+  grep -q "report of 7 finished jobs (of 8)" "$work/damaged.log" || fail "report --skip-damaged: $(cat "$work/damaged.log")"
+  "$dustsim" sweep "$study" --out "$work/damaged-$damage" --json > "$work/damaged.json"
+  grep -q '"ran": 1' "$work/damaged.json" || fail "the sweep should redo the job with the $damage results.json: $(cat "$work/damaged.json")"
+  [ "$(fingerprint "$work/damaged-$damage")" = "$expected" ] || fail "the redone job differs from the uninterrupted run"
+  "$dustsim" table "$work/damaged-$damage" > /dev/null || fail "table after the redo"
+done
 
 # 2. Kill midway, rerun.
 "$dustsim" sweep "$study" --out "$work/killed" --parallel 1 > "$work/killed.log" &
