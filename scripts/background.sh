@@ -30,6 +30,7 @@ binary_commit="$(cat "$root/examples/ringl2012/background-commit")"
 # folder (under docs/), in the order the queue runs them.
 queue=(
   "rolling-cap:as-run/rolling-cap:docs/reproduction-as-run/rolling-cap"
+  "settle-check:as-run/settle-check:docs/reproduction-as-run/settle-check"
   "reproduction-central:as-run/reproduction-central:docs/reproduction-as-run/reproduction-central"
   "reproduction-peripheral:as-run/reproduction-peripheral:docs/reproduction-as-run/reproduction-peripheral"
   "reproduction-phase:as-run/reproduction-phase:docs/reproduction-as-run/reproduction-phase"

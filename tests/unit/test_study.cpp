@@ -30,7 +30,8 @@ std::string write_study(const std::string& name, const std::string& text) {
 
 TEST(ReferenceStudies, EveryExampleLoadsInFullAndQuick) {
   for (const char* f : {"phase-diagram.toml", "compaction.toml", "fragments.toml", "size.toml", "figure1.toml",
-                        "figure2.toml", "figure7.toml"}) {
+                        "figure2.toml", "figure7.toml", "rolling-cap.toml", "settle-check.toml",
+                        "reproduction-baverage.toml"}) {
     EXPECT_NO_THROW(load_study(example(f), false)) << f;
     EXPECT_NO_THROW(load_study(example(f), true)) << f;
   }
@@ -40,6 +41,25 @@ TEST(ReferenceStudies, EveryExampleLoadsInFullAndQuick) {
     EXPECT_NO_THROW(load_study(path, false)) << f;
     EXPECT_NO_THROW(load_study(path, true)) << f;
   }
+}
+
+// The reference's average over b (its eq. 17) at Table 1's six velocities and
+// at 2 and 17 m/s needs b = 0, 0.2, 0.4, 0.6, 0.8 and 0.9 R at each: the
+// b-average study adds what the central, peripheral and phase studies lack
+// for seed 1, and runs nothing they already run (docs/reproduction.md).
+TEST(ReferenceStudies, TheBAverageCompletesEveryBAtItsVelocities) {
+  std::set<std::pair<double, double>> others, added;  // (v, b) of seed 1
+  for (const char* f : {"reproduction-central.toml", "reproduction-peripheral.toml", "reproduction-phase.toml"})
+    for (const StudyJob& j : load_study(example(f), false).jobs)
+      if (j.point.at("seed").get<int>() == 1) others.insert({j.point.at("v").get<double>(), j.point.at("b").get<double>()});
+  for (const StudyJob& j : load_study(example("reproduction-baverage.toml"), false).jobs) {
+    const std::pair<double, double> vb{j.point.at("v").get<double>(), j.point.at("b").get<double>()};
+    EXPECT_EQ(others.count(vb), 0u) << j.id << " runs again what another study runs";
+    added.insert(vb);
+  }
+  for (double v : {2.0, 4.93, 10.0, 17.0, 20.1, 35.0, 60.0, 85.0})
+    for (double b : {0.0, 0.2, 0.4, 0.6, 0.8, 0.9})
+      EXPECT_TRUE(others.count({v, b}) + added.count({v, b}) == 1) << "v " << v << " b " << b;
 }
 
 TEST(ExampleStudies, AggregatesCollideEveryFamilyAtEveryVelocity) {
