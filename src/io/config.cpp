@@ -72,6 +72,44 @@ void check_config(const Config& c) {
   check_time_step(c.material, c.model, c.collision.speed);
   check_run_length(c);
   check_settle_window(c);
+  check_box_resolution(c);
+  check_snapshot_times(c);
+}
+
+void check_snapshot_times(const Config& c) {
+  for (double t : c.output.snapshot_times)
+    if (t > c.collision.duration)
+      throw InputError("output.snapshot_times", format_value(t),
+                       fmt::format("must not exceed collision.duration = {} s: the run ends before it, and the "
+                                   "snapshot would never be written",
+                                   format_value(c.collision.duration)));
+}
+
+namespace {
+
+// The overlap the box must resolve: delta_equ, or without adhesion
+// (gamma = 0: no resting overlap) a thousandth of the grain radius.
+double overlap_scale(const Material& material) {
+  const double delta_equ = derive(material).equilibrium_overlap;
+  return delta_equ > 0 ? delta_equ : 1e-3 * material.grain_radius;
+}
+
+}  // namespace
+
+double max_resolved_box(const Material& material) {
+  return kOverlapResolution * overlap_scale(material) / kPositionEpsilon;
+}
+
+void check_box_resolution(const Config& c) {
+  const double largest = max_resolved_box(c.material);
+  if (c.collision.box <= largest) return;
+  const double delta_equ = overlap_scale(c.material);
+  throw InputError("collision.box", format_value(c.collision.box),
+                   fmt::format("must be <= {:.3g} m: positions near the box's far side resolve only {:.3g} m "
+                               "(box x 2^-52), {:.2g} of the equilibrium overlap {:.3g} m, and the contact forces "
+                               "change with the rounding; the limit keeps it below {:g} of that overlap",
+                               largest, c.collision.box * kPositionEpsilon,
+                               c.collision.box * kPositionEpsilon / delta_equ, delta_equ, kOverlapResolution));
 }
 
 void check_run_length(const Config& c) {

@@ -80,6 +80,22 @@ void check_run_length(const Config& c);
 // times, or longer than the run while run.stop_when_settled is on.
 void check_settle_window(const Config& c);
 
+// Positions are doubles in [0, box]: near x they are resolved to x 2^-52
+// (kPositionEpsilon), and so are the overlaps, their differences. The box
+// must keep that below kOverlapResolution of the equilibrium overlap
+// delta_equ: box <= kOverlapResolution delta_equ / 2^-52, 136 m for silica
+// (delta_equ = 3.01e-10 m), 663 m for ice. Larger boxes change the forces
+// with the rounding (at 1e6 m, 2.2e-10 m: most of delta_equ).
+inline constexpr double kPositionEpsilon = 0x1p-52;
+inline constexpr double kOverlapResolution = 1e-4;
+// The largest box side whose positions resolve kOverlapResolution delta_equ [m].
+double max_resolved_box(const Material& material);
+// Throws InputError (collision.box) for a box above max_resolved_box.
+void check_box_resolution(const Config& c);
+
+// Throws InputError (output.snapshot_times) for a snapshot time after the run's end.
+void check_snapshot_times(const Config& c);
+
 // Parses `key=value` overrides into a TOML table (values in TOML syntax; a bare
 // word is taken as a string). Short aliases (e.g. `dt`) map to their full keys.
 toml::table parse_overrides(const std::vector<std::string>& overrides);

@@ -65,6 +65,10 @@ check 2 'collision.grains = 100: BCCA (collision.cluster_kind = "bcca") needs N 
 check 2 'collision.cluster_radius = 1e-05: only collision.cluster_kind = "random" grows inside a fixed radius' 'grow' '--kind' 'bpca' '--radius' '1e-5'
 check 2 'collision.filling_factor = 0.1: collision.cluster_kind = "compact" needs a filling factor' 'grow' '--kind' 'compact' '--n' '200' '--phi' '0.1'
 check 2 'collision.duration = -1: must be > 0' 'collide' '--set' 't_end=-1'
+# A box whose positions no longer resolve the equilibrium overlap (docs/robustness.md):
+# at 1e6 m they round to 2.2e-10 m, 0.74 of delta_equ.
+check 2 'collision.box = 1e+06: must be <= 136 m: positions near the box' 'collide' '--set' 'box=1e6' '--out' 'x'
+check 2 'collision.box = 1e+06: must be <= 663 m' 'collide' '--preset' 'ice' '--set' 'box=1e6' '--out' 'x'
 check 2 'collision.box = 1e-05: must be larger than 2 (r_a + r_b) + s = ' 'collide' '--set' 'box=1e-5' '--set' 'n=100' '--set' 'phi=0.17' '--out' 'x'
 # Unequal partners (docs/collision.md, "Unequal partners", "Room to collide").
 check 2 'collision.box = 5e-05: must be larger than 2 (r_a + r_b) + s = ' 'collide' '--set' 'box=5e-5' '--set' 'n=600' '--set' 'n_b=100' '--set' 'phi=0.16' '--out' 'x'

@@ -1,6 +1,7 @@
 // Configuration: strict keys, types, ranges, overrides.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -89,6 +90,38 @@ TEST(Config, FileValuesAndOverrides) {
   EXPECT_DOUBLE_EQ(c.material.surface_energy, 0.1);
   EXPECT_DOUBLE_EQ(c.model.time_step, 2.5e-11);
   EXPECT_FALSE(c.model.friction);
+}
+
+// The box's upper bound: positions in [0, L] resolve L 2^-52, which must stay
+// below 1e-4 of delta_equ (136 m for silica, 3.011e-10 m).
+TEST(Config, BoxMustResolveTheEquilibriumOverlap) {
+  const double largest = max_resolved_box(silica());
+  EXPECT_NEAR(largest, 1e-4 * 3.0107e-10 * std::ldexp(1.0, 52), 0.01);
+  EXPECT_NEAR(largest, 135.6, 0.1);
+  EXPECT_GT(max_resolved_box(ice()), 4 * largest);  // delta_equ 1.47e-9 m
+  EXPECT_NO_THROW(from_string("", {"box=100"}));
+  const std::string e = error_of("", {"box=1e6"});
+  EXPECT_NE(e.find("collision.box = 1e+06: must be <= 136 m"), std::string::npos) << e;
+  EXPECT_NE(e.find("0.74 of the equilibrium overlap"), std::string::npos) << e;
+  Material no_adhesion = silica();
+  no_adhesion.surface_energy = 0;  // no resting overlap: a thousandth of R_g instead
+  EXPECT_NEAR(max_resolved_box(no_adhesion), 1e-4 * 0.76e-9 * std::ldexp(1.0, 52), 0.01);
+}
+
+TEST(Config, SnapshotAfterTheEndIsRefused) {
+  EXPECT_NO_THROW(from_string("", {"t_end=2e-5", "output.snapshot_times=[1e-5, 2e-5]"}));
+  const std::string e = error_of("", {"t_end=2e-5", "output.snapshot_times=[1e-5, 3e-5]"});
+  EXPECT_NE(e.find("output.snapshot_times = 3e-05: must not exceed collision.duration = 2e-05 s"), std::string::npos)
+      << e;
+}
+
+// A huge value is shown by its start and its length, not whole.
+TEST(Config, AHugeValueIsNotEchoedWhole) {
+  const std::string huge(1000000, 'x');
+  const std::string e = error_of("", {"collision.boundary=\"" + huge + "\""});
+  EXPECT_LT(e.size(), 1000u) << e.size();
+  EXPECT_NE(e.find("... (1000002 characters)"), std::string::npos) << e.substr(0, 400);
+  EXPECT_NE(e.find("must be \"periodic\" or \"open\""), std::string::npos) << e.substr(0, 400);
 }
 
 TEST(Config, UnknownKeySuggestsNearest) {
