@@ -30,14 +30,17 @@ void register_run(CLI::App& app) {
     const Box box = state_box(f, opts->state);
     SimulationSettings engine = c.engine;
     const std::size_t grains = f.particles.size();
-    require_ringl2012(c.model, "dustsim run");
+    // The state's law (files from before contact_law existed: the reference
+    // law's) must be the configuration's: a run goes on under its own law.
     const nlohmann::json law = f.metadata.value("contact_law", nlohmann::json(kRingl2012Law));
-    if (law != kRingl2012Law)
+    if (!law.is_string() || law != c.model.contact)
       throw InputError("STATE", opts->state,
-                       "is a state of contact_law " + law.dump() +
-                           " (its contacts' history is not in a grain file); `dustsim run` runs the \"ringl2012\" "
-                           "law only: continue such a run with `dustsim collide --resume`");
-    Simulation sim(std::move(f.particles), box, ContactModel(c.material, c.model), engine);
+                       "is a state of contact_law " + law.dump() + " but model.contact is \"" + c.model.contact +
+                           "\": pass --set model.contact=" + law.dump());
+    // A grain file keeps no contact history: under a law with one, the
+    // contacts form where the grains overlap, their springs unstretched (a
+    // collision's initial.grains: the clusters' bonds at their resting overlap).
+    Simulation sim(std::move(f.particles), box, make_contact_law(c.material, c.model), engine);
     const std::size_t contacts_before = sim.contact_count();
     const auto start = std::chrono::steady_clock::now();
     sim.run(static_cast<std::uint64_t>(opts->steps));
@@ -46,12 +49,13 @@ void register_run(CLI::App& app) {
     if (!opts->out.empty()) {
       nlohmann::json meta = f.metadata;
       meta["step"] = f.metadata.value("step", std::uint64_t{0}) + static_cast<std::uint64_t>(opts->steps);
-      meta["time"] = f.metadata.value("time", 0.0) + static_cast<double>(opts->steps) * c.model.time_step;
+      meta["time"] = f.metadata.value("time", 0.0) + static_cast<double>(opts->steps) * sim.time_step();
       write_grain_file(opts->out, meta, sim.particles());
     }
     const nlohmann::json j = {{"grains", grains},
                               {"steps", opts->steps},
                               {"threads", sim.threads()},
+                              {"contact_law", sim.law_name()},
                               {"seconds", seconds},
                               {"grain_steps_per_second", rate},
                               {"contacts_before", contacts_before},

@@ -8,13 +8,14 @@ set(DUSTSIM_LAYERS core render contact state neighbor engine analysis io generat
 
 set(core_SOURCES core/material.cpp core/validate.cpp core/interrupt.cpp core/collision_spec.cpp)
 set(render_SOURCES render/image.cpp render/sphere_renderer.cpp)
-set(contact_SOURCES contact/contact_model.cpp contact/derived_constants.cpp contact/jkr_dt_model.cpp)
+set(contact_SOURCES contact/contact_model.cpp contact/derived_constants.cpp contact/jkr_dt_model.cpp
+  contact/contact_laws.cpp)
 set(state_SOURCES state/particles.cpp)
 set(neighbor_SOURCES neighbor/cell_table.cpp neighbor/verlet_list.cpp)
 set(engine_SOURCES
   engine/simulation.cpp engine/velocity_verlet.cpp engine/drift_bound.cpp engine/contact_kernel.cpp
   engine/force_schedule.cpp engine/part_forces.cpp engine/thread_schedule.cpp engine/spatial_order.cpp
-  engine/guards.cpp engine/history_forces.cpp)
+  engine/guards.cpp)
 set(analysis_SOURCES
   analysis/filling_factor.cpp analysis/fragments.cpp analysis/radial_profile.cpp analysis/settle.cpp
   analysis/outcome.cpp analysis/aggregate_shape.cpp)

@@ -33,6 +33,7 @@ add_executable(dustsim_tests
   physics/test_collision.cpp
   physics/test_energy_by_mechanism.cpp
   physics/test_jkr_dt_pair.cpp
+  physics/test_one_engine.cpp
 )
 target_include_directories(dustsim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Where the tests find the example files of the repository.

@@ -9,6 +9,7 @@
 // and directly for pairs across the periodic boundary (src/engine/part_forces.cpp,
 // PartForces::evaluate_periodic).
 #include "contact/adhesion.hpp"
+#include "contact/contact_law.hpp"
 #include "contact/geometry.hpp"
 #include "contact/normal_hertz.hpp"
 #include "contact/rolling.hpp"
@@ -32,6 +33,14 @@ class ContactModel {
   // The terms' parameters, derived once; the switches of `settings` zero
   // their terms' constants (damping, friction) or the adhesion force.
   ContactModel(const Material& material, const ModelSettings& settings);
+
+  // What the engine asks of a law (contact/contact_law.hpp): no state per
+  // pair, contacts only while the grains overlap, losses booked only when
+  // output.energy_by_mechanism asks.
+  static constexpr const char* kName = kRingl2012Law;
+  using PairState = NoPairState;
+  static constexpr bool kAlwaysBooksLosses = false;
+  double holding_range(double) const { return 0.0; }
 
   // Branch-free, so that the kernel's vector lanes can run it.
   ContactForces evaluate(const ContactGeometry& g, const PairInertia& pair) const {

@@ -195,19 +195,13 @@ inline SpringLoads loads_by_spring(const State& s, const Params& p, const Vec3& 
           {Vec3{}, -kt_phi, kt_phi}};
 }
 
-// The springs' force and torques together, the sum of loads_by_spring's;
-// `distance` = |x_i - x_j| [m]. Written as one expression, not as that sum:
-// the compiler fuses its multiply-adds differently, and the motion's bits
-// stay those of the runs made before the per-spring loads existed.
+// The springs' force and torques together: the sum of loads_by_spring's
+// (only the sliding spring exerts a force); `distance` = |x_i - x_j| [m].
 inline Loads loads(const State& s, const Params& p, const Vec3& normal, double distance, double radius_i,
                    double radius_j, double reduced_radius) {
-  const Displacements d = displacements(s, normal, radius_i, radius_j, reduced_radius);
-  const Vec3 ks_zeta = p.sliding_stiffness * d.sliding;
-  const Vec3 kr_xi = (p.rolling_stiffness * reduced_radius) * d.rolling;
-  const Vec3 kt_phi = (p.twisting_stiffness * d.twist) * normal;
-  return {(d.lever / distance) * ks_zeta,
-          -radius_i * cross(s.pointer_i, ks_zeta) - cross(s.pointer_i, kr_xi) - kt_phi,
-          radius_j * cross(s.pointer_j, ks_zeta) - cross(s.pointer_j, kr_xi) + kt_phi};
+  const SpringLoads l = loads_by_spring(s, p, normal, distance, radius_i, radius_j, reduced_radius);
+  return {l.sliding.force_i, l.sliding.torque_i + l.rolling.torque_i + l.twisting.torque_i,
+          l.sliding.torque_j + l.rolling.torque_j + l.twisting.torque_j};
 }
 
 // Each spring's elastic energy [J].

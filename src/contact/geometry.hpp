@@ -44,6 +44,11 @@ struct ContactGeometry {
   double lever_i, lever_j;  // distances from the centres to the contact point [m]
   Vec3 tangential_velocity; // v_t: tangential part of the contact-point velocity of i relative to j [m/s]
   Vec3 relative_spin;       // w_i - w_j [rad/s]
+  // What a law with contact history reads besides (contact/jkr_dt_model.hpp):
+  double distance;          // d = |x_i - x_j| [m]
+  double radius_i, radius_j;  // R_i, R_j [m]
+  Vec3 relative_velocity;   // v_i - v_j [m/s]
+  Vec3 spin_i, spin_j;      // w_i, w_j [rad/s]
 };
 
 // The geometry of grains i and j whose centre separation is `separation` =
@@ -71,6 +76,12 @@ inline ContactGeometry make_contact_geometry(const Vec3& separation, double dist
   const Vec3 vc = relative_velocity - cross(g.lever_i * spin_i + g.lever_j * spin_j, g.normal);
   g.tangential_velocity = vc - dot(vc, g.normal) * g.normal;
   g.relative_spin = spin_i - spin_j;
+  g.distance = distance;
+  g.radius_i = radii.radius_i;
+  g.radius_j = radii.radius_j;
+  g.relative_velocity = relative_velocity;
+  g.spin_i = spin_i;
+  g.spin_j = spin_j;
   return g;
 }
 

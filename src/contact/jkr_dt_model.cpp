@@ -62,12 +62,25 @@ dt_springs::Params JkrDtModel::springs(const jkr::Scales& s, double reduced_radi
   return reduced_radius == like_reduced_radius_ ? like_springs_ : springs_of(s, reduced_radius);
 }
 
-ContactForces JkrDtModel::evaluate(const ContactGeometry& g, double distance, double r_i, double r_j,
-                                   const Vec3& spin_i, const Vec3& spin_j, double dt, bool& formed, JkrDtContact& c,
-                                   Dissipation& lost, double& damping_force) const {
-  damping_force = 0.0;
+namespace {
+
+// Each spring's fall of stored energy from `before` to `now` [J]: what its
+// yields took out in between.
+Dissipation fall_of(const dt_springs::SpringEnergies& before, const dt_springs::SpringEnergies& now) {
+  Dissipation lost;
+  lost.sliding = before.sliding - now.sliding;
+  lost.rolling = before.rolling - now.rolling;
+  lost.twisting = before.twisting - now.twisting;
+  return lost;
+}
+
+}  // namespace
+
+ContactForces JkrDtModel::evaluate(const ContactGeometry& g, const PairInertia&, double dt, bool& formed,
+                                   JkrDtContact& c) const {
+  c.damping_force = 0.0;
+  c.lost = {};
   const jkr::Scales s = scales(g.reduced_radius);
-  const dt_springs::Params sp = springs(s, g.reduced_radius);
   if (!formed) {
     if (!(g.overlap > 0.0)) return {};
     // Touching: the contact forms at once with a finite radius, and the
@@ -76,27 +89,28 @@ ContactForces JkrDtModel::evaluate(const ContactGeometry& g, double distance, do
     formed = true;
     c.springs = dt_springs::State::formed(g.normal);
     c.stored = {};  // the springs start unstretched
-    if (dt > 0.0) lost.forming -= jkr::energy(jkr::contact_radius(g.overlap, s), s);
+    if (dt > 0.0) c.lost.forming -= jkr::energy(jkr::contact_radius(g.overlap, s), s);
   } else {
-    dt_springs::advance(c.springs, spin_i, spin_j, g.normal, dt);
+    dt_springs::advance(c.springs, g.spin_i, g.spin_j, g.normal, dt);
     if (!jkr::holds(g.overlap, s)) {
       // Pulled past -delta_c: the contact breaks with what it still holds.
-      lost += break_up(g, r_i, r_j, c);
+      c.lost += break_up(g, c);
       formed = false;
       return {};
     }
   }
   const double a = jkr::contact_radius(g.overlap, s);
-  damping_force = normal_hertz::damping_force(a, g.overlap_rate, damping_);
-  ContactForces out{(jkr::force(a, s) + damping_force) * g.normal, {}, {}};
+  c.damping_force = normal_hertz::damping_force(a, g.overlap_rate, damping_);
+  ContactForces out{(jkr::force(a, s) + c.damping_force) * g.normal, {}, {}};
   if (springs_on_) {
-    dt_springs::yield(c.springs, sp, g.normal, r_i, r_j, g.reduced_radius);
-    const dt_springs::SpringEnergies now = dt_springs::energies(c.springs, sp, g.normal, r_i, r_j, g.reduced_radius);
-    lost.sliding += c.stored.sliding - now.sliding;
-    lost.rolling += c.stored.rolling - now.rolling;
-    lost.twisting += c.stored.twisting - now.twisting;
+    const dt_springs::Params sp = springs(s, g.reduced_radius);
+    dt_springs::yield(c.springs, sp, g.normal, g.radius_i, g.radius_j, g.reduced_radius);
+    const dt_springs::SpringEnergies now =
+        dt_springs::energies(c.springs, sp, g.normal, g.radius_i, g.radius_j, g.reduced_radius);
+    c.lost += fall_of(c.stored, now);
     c.stored = now;
-    const dt_springs::Loads l = dt_springs::loads(c.springs, sp, g.normal, distance, r_i, r_j, g.reduced_radius);
+    const dt_springs::Loads l =
+        dt_springs::loads(c.springs, sp, g.normal, g.distance, g.radius_i, g.radius_j, g.reduced_radius);
     out.force_i += l.force_i;
     out.torque_i = l.torque_i;
     out.torque_j = l.torque_j;
@@ -104,49 +118,44 @@ ContactForces JkrDtModel::evaluate(const ContactGeometry& g, double distance, do
   return out;
 }
 
-Dissipation JkrDtModel::work_lost(const ContactGeometry& g, double distance, double r_i, double r_j,
-                                  const Vec3& relative_velocity, const Vec3& spin_i, const Vec3& spin_j,
-                                  const JkrDtContact& c, double damping_force, double dt) const {
+Dissipation JkrDtModel::work_lost(const ContactGeometry& g, const JkrDtContact& c, double dt) const {
   Dissipation lost;
   // The damping force f n on i does work f n . (v_i - v_j) = -f d(delta)/dt.
-  lost.damping = damping_force * g.overlap_rate * dt;
+  lost.damping = c.damping_force * g.overlap_rate * dt;
   if (springs_on_) {
     const dt_springs::Params sp = springs(scales(g.reduced_radius), g.reduced_radius);
     const dt_springs::SpringLoads l =
-        dt_springs::loads_by_spring(c.springs, sp, g.normal, distance, r_i, r_j, g.reduced_radius);
-    lost.sliding = -l.sliding.power(relative_velocity, spin_i, spin_j) * dt;
-    lost.rolling = -l.rolling.power(relative_velocity, spin_i, spin_j) * dt;
-    lost.twisting = -l.twisting.power(relative_velocity, spin_i, spin_j) * dt;
+        dt_springs::loads_by_spring(c.springs, sp, g.normal, g.distance, g.radius_i, g.radius_j, g.reduced_radius);
+    lost.sliding = -l.sliding.power(g.relative_velocity, g.spin_i, g.spin_j) * dt;
+    lost.rolling = -l.rolling.power(g.relative_velocity, g.spin_i, g.spin_j) * dt;
+    lost.twisting = -l.twisting.power(g.relative_velocity, g.spin_i, g.spin_j) * dt;
   }
   return lost;
 }
 
-dt_springs::SpringEnergies JkrDtModel::spring_energies(const ContactGeometry& g, double r_i, double r_j,
-                                                       const JkrDtContact& c) const {
+dt_springs::SpringEnergies JkrDtModel::spring_energies(const ContactGeometry& g, const JkrDtContact& c) const {
   if (!springs_on_) return {};
-  return dt_springs::energies(c.springs, springs(scales(g.reduced_radius), g.reduced_radius), g.normal, r_i, r_j,
-                              g.reduced_radius);
+  return dt_springs::energies(c.springs, springs(scales(g.reduced_radius), g.reduced_radius), g.normal, g.radius_i,
+                              g.radius_j, g.reduced_radius);
 }
 
-double JkrDtModel::held_energy(double contact_radius, const jkr::Scales& s, const ContactGeometry& g, double r_i,
-                               double r_j, const JkrDtContact& c) const {
-  return jkr::energy(contact_radius, s) + spring_energies(g, r_i, r_j, c).total();
+JkrDtContact JkrDtModel::restored(const ContactGeometry& g, const JkrDtContact& c) const {
+  JkrDtContact out = c;
+  out.stored = spring_energies(g, c);
+  return out;
 }
 
-Dissipation JkrDtModel::break_up(const ContactGeometry& g, double r_i, double r_j, const JkrDtContact& c) const {
+Dissipation JkrDtModel::break_up(const ContactGeometry& g, const JkrDtContact& c) const {
   const jkr::Scales s = scales(g.reduced_radius);
-  const dt_springs::SpringEnergies now = spring_energies(g, r_i, r_j, c);
-  Dissipation lost;
+  const dt_springs::SpringEnergies now = spring_energies(g, c);
+  Dissipation lost = fall_of(c.stored, now);
   lost.breaking = jkr::energy(jkr::breaking_radius(s), s) + now.total();
-  lost.sliding = c.stored.sliding - now.sliding;
-  lost.rolling = c.stored.rolling - now.rolling;
-  lost.twisting = c.stored.twisting - now.twisting;
   return lost;
 }
 
-double JkrDtModel::contact_energy(const ContactGeometry& g, double r_i, double r_j, const JkrDtContact& c) const {
+double JkrDtModel::contact_energy(const ContactGeometry& g, const JkrDtContact& c) const {
   const jkr::Scales s = scales(g.reduced_radius);
-  return held_energy(jkr::contact_radius(g.overlap, s), s, g, r_i, r_j, c);
+  return jkr::energy(jkr::contact_radius(g.overlap, s), s) + spring_energies(g, c).total();
 }
 
 double resting_overlap(const Material& m, const ModelSettings& s) {

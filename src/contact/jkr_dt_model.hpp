@@ -25,11 +25,25 @@
 namespace dustsim {
 
 // A formed contact's history, and its springs' energies at its last
-// evaluation (after their yield; not a checkpoint's: HistoryForces::restore
-// computes them from the state).
+// evaluation (after their yield; not a checkpoint's: JkrDtModel::restored
+// computes them from the state). The law's PairState: the engine keeps one
+// per listed pair (engine/pair_history.hpp).
 struct JkrDtContact {
   dt_springs::State springs;
   dt_springs::SpringEnergies stored;
+  // The last evaluation's, for the step's booking (not kept by checkpoints):
+  // the damping force along n [N] and the energy the evaluation lost.
+  double damping_force = 0.0;
+  Dissipation lost = {};
+
+  // The same contact with i and j exchanged: the pointers swap; the twist
+  // angle, integral of (w_i - w_j) . n with n from j to i, keeps its sign.
+  JkrDtContact swapped() const {
+    JkrDtContact out = *this;
+    out.springs.pointer_i = springs.pointer_j;
+    out.springs.pointer_j = springs.pointer_i;
+    return out;
+  }
 };
 
 class JkrDtModel {
@@ -45,52 +59,56 @@ class JkrDtModel {
   jkr::Scales scales(double reduced_radius) const;
   dt_springs::Params springs(const jkr::Scales& s, double reduced_radius) const;
 
-  // One evaluation of the pair (i, j) with geometry g (normal from j to i,
-  // overlap R_i + R_j - d), radii r_i, r_j, centre distance d and spins w_i,
-  // w_j: `formed` and `contact` are the pair's history, updated here. A formed
-  // contact's pointers turn with the spins over `dt` (the time since its last
-  // evaluation; 0 at a set-up's first evaluation), then it breaks if pulled
-  // past -delta_c, and its springs yield. Added to `lost`: the energy the
-  // contact releases when it forms, what it holds when it breaks, and each
-  // spring's fall of stored energy since the last evaluation; the damping
-  // force (along n) is returned in `damping_force` [N] for work_lost.
-  ContactForces evaluate(const ContactGeometry& g, double distance, double r_i, double r_j, const Vec3& spin_i,
-                         const Vec3& spin_j, double dt, bool& formed, JkrDtContact& contact, Dissipation& lost,
-                         double& damping_force) const;
+  // What the engine asks of a law (contact/contact_law.hpp).
+  static constexpr const char* kName = kJkrDtLaw;
+  using PairState = JkrDtContact;
+  static constexpr bool kAlwaysBooksLosses = true;
+  // A formed contact holds to delta = -delta_c [m].
+  double holding_range(double reduced_radius) const { return scales(reduced_radius).critical_separation; }
+
+  // One evaluation of the pair with geometry g (normal from j to i, overlap
+  // R_i + R_j - d, the spins w_i, w_j): `formed` and `contact` are the pair's
+  // history, updated here. A formed contact's pointers turn with the spins
+  // over `dt` (the time since its last evaluation; 0 at a set-up's first
+  // evaluation), then it breaks if pulled past -delta_c, and its springs
+  // yield. contact.lost: the energy the contact releases when it forms, what
+  // it holds when it breaks, and each spring's fall of stored energy since
+  // the last evaluation; contact.damping_force: the damping force along n
+  // [N], for work_lost. `pair` is not read (the law has no regularisation).
+  ContactForces evaluate(const ContactGeometry& g, const PairInertia& pair, double dt, bool& formed,
+                         JkrDtContact& contact) const;
 
   // The rest of a step's losses of a formed contact: minus the work over dt of
   // the damping force and of each spring's loads (from its state after
-  // evaluate), at the grains' full-step velocities. Velocity Verlet's two
-  // half kicks with a force F evaluated at x(t + dt) (this step's second, the
-  // next step's first) change the kinetic energy by exactly F . v(t + dt) dt
-  // in all; the booked sum differs from the kinetic energy's change by the
-  // half kicks at a run's two ends, bounded (about F v dt / 2 a contact).
-  Dissipation work_lost(const ContactGeometry& full_step, double distance, double r_i, double r_j,
-                        const Vec3& relative_velocity, const Vec3& spin_i, const Vec3& spin_j,
-                        const JkrDtContact& contact, double damping_force, double dt) const;
+  // evaluate), at geometry `full_step` (the step's positions, the grains'
+  // full-step velocities). Velocity Verlet's two half kicks with a force F
+  // evaluated at x(t + dt) (this step's second, the next step's first)
+  // change the kinetic energy by exactly F . v(t + dt) dt in all; the booked
+  // sum differs from the kinetic energy's change by the half kicks at a
+  // run's two ends, bounded (about F v dt / 2 a contact).
+  Dissipation work_lost(const ContactGeometry& full_step, const JkrDtContact& contact, double dt) const;
 
   // The losses of a contact that breaks at geometry g: JKR's U at the break
   // (0.0889 F_c delta_c) and its springs' energy now, as breaking, and each
   // spring's fall of energy since its last evaluation [J].
-  Dissipation break_up(const ContactGeometry& g, double r_i, double r_j, const JkrDtContact& contact) const;
+  Dissipation break_up(const ContactGeometry& g, const JkrDtContact& contact) const;
 
-  // The springs' energies of a formed contact at geometry g [J].
-  dt_springs::SpringEnergies spring_energies(const ContactGeometry& g, double r_i, double r_j,
-                                             const JkrDtContact& contact) const;
+  // A contact read back from a checkpoint (its springs' state only) at
+  // geometry g: its springs' energies computed from that state.
+  JkrDtContact restored(const ContactGeometry& g, const JkrDtContact& contact) const;
 
   // The elastic and surface energy of a formed contact (JKR U plus the
   // springs') [J], relative to separated grains.
-  double contact_energy(const ContactGeometry& g, double r_i, double r_j, const JkrDtContact& contact) const;
+  double contact_energy(const ContactGeometry& g, const JkrDtContact& contact) const;
+
+  // The springs' energies of a formed contact at geometry g [J].
+  dt_springs::SpringEnergies spring_energies(const ContactGeometry& g, const JkrDtContact& contact) const;
 
   double time_step() const { return time_step_; }
   double reduced_modulus() const { return reduced_modulus_; }
   double surface_energy() const { return surface_energy_; }
 
  private:
-  // JKR's U at contact radius a [m] plus the springs' energy at g [J].
-  double held_energy(double contact_radius, const jkr::Scales& s, const ContactGeometry& g, double r_i, double r_j,
-                     const JkrDtContact& contact) const;
-
   // The scales and springs of a pair of reduced radius R_red, computed.
   jkr::Scales scales_of(double reduced_radius) const;
   dt_springs::Params springs_of(const jkr::Scales& s, double reduced_radius) const;

@@ -25,10 +25,12 @@ namespace {
 // (chosen by measurement at 2 x 250,000 grains: docs/performance.md).
 constexpr std::size_t kPrefetchAhead = 32;
 
-template <bool Uniform>
+// With `History` (a law with pair state), a pair also counts while its slot's
+// contact is formed, and its slot goes with it.
+template <bool Uniform, bool History>
 std::size_t gather(const GrainArrays& g, const UniformPair& u, const std::uint32_t* __restrict pair_i,
                    const std::uint32_t* __restrict pair_j, std::size_t next, std::size_t end,
-                   ContactBlock& __restrict in) {
+                   [[maybe_unused]] const PairSlots& slots, ContactBlock& __restrict in) {
   const double* __restrict x = g.position;
   const double* __restrict v = g.velocity;
   const double* __restrict w = g.spin;
@@ -74,7 +76,13 @@ std::size_t gather(const GrainArrays& g, const UniformPair& u, const std::uint32
     in.wjx[m] = w[j];
     in.wjy[m] = w[j + 1];
     in.wjz[m] = w[j + 2];
-    m += dx * dx + dy * dy + dz * dz < reach * reach ? 1 : 0;
+    if constexpr (History) {
+      const std::uint32_t slot = slots.of(next);
+      in.slot[m] = slot;
+      m += dx * dx + dy * dy + dz * dz < reach * reach || (slots.flags[slot] & kSlotFormed) ? 1 : 0;
+    } else {
+      m += dx * dx + dy * dy + dz * dz < reach * reach ? 1 : 0;
+    }
   }
   in.count = m;
   return next;
@@ -89,12 +97,7 @@ void copy_lane(ContactBlock& in, int from, int to) {
     for (double* a : {in.ri, in.rj, in.mass, in.inertia}) a[to] = a[from];
 }
 
-// The law for lane k of the block. Its own function, so that its aggregates
-// (geometry, forces) are ordinary locals that the compiler splits into scalars
-// once inlined; declared inside the simd loop they would become per-lane arrays.
-// Lane k's pair constants and geometry: the separation, radii and inertia of
-// `in`, the relative velocity and spins of `motion` (the same block, or the
-// same pairs gathered from other velocities).
+// Lane k's pair constants: those of like grains, or the block's.
 template <bool Uniform>
 inline PairRadii lane_radii(const UniformPair& u, const ContactBlock& in, int k) {
   return Uniform ? u.radii : PairRadii::of(in.ri[k], in.rj[k]);
@@ -105,18 +108,13 @@ inline PairInertia lane_inertia(const UniformPair& u, const ContactBlock& in, in
   return Uniform ? u.inertia : PairInertia{in.mass[k], in.inertia[k]};
 }
 
-inline ContactGeometry lane_geometry(const ContactBlock& in, const ContactBlock& motion, const PairRadii& radii,
-                                     int k) {
-  const Vec3 d{in.dx[k], in.dy[k], in.dz[k]};
-  return make_contact_geometry(d, norm(d), radii, {motion.dvx[k], motion.dvy[k], motion.dvz[k]},
-                               {motion.wix[k], motion.wiy[k], motion.wiz[k]},
-                               {motion.wjx[k], motion.wjy[k], motion.wjz[k]});
-}
-
+// The law for lane k of the block. Its own function, so that its aggregates
+// (geometry, forces) are ordinary locals that the compiler splits into scalars
+// once inlined; declared inside the simd loop they would become per-lane arrays.
 template <bool Uniform>
 inline void evaluate_lane(const ContactModel& law, const UniformPair& u, ContactBlock& __restrict in,
                           BlockForces& __restrict out, int k) {
-  const ContactGeometry g = lane_geometry(in, in, lane_radii<Uniform>(u, in, k), k);
+  const ContactGeometry g = block_geometry(in, in, lane_radii<Uniform>(u, in, k), k);
   const ContactForces f = law.evaluate(g, lane_inertia<Uniform>(u, in, k));
   out.fx[k] = f.force_i.x;
   out.fy[k] = f.force_i.y;
@@ -148,8 +146,8 @@ template <bool Uniform>
 inline void loss_lane(const ContactModel& law, const UniformPair& u, ContactBlock& __restrict half,
                       ContactBlock& __restrict full, BlockLosses& __restrict out, int k) {
   const PairRadii radii = lane_radii<Uniform>(u, half, k);
-  const ContactModel::LossRates r = law.loss_rates(lane_geometry(half, half, radii, k),
-                                                   lane_inertia<Uniform>(u, half, k), lane_geometry(half, full, radii, k));
+  const ContactModel::LossRates r = law.loss_rates(block_geometry(half, half, radii, k),
+                                                   lane_inertia<Uniform>(u, half, k), block_geometry(half, full, radii, k));
   out.damping[k] = r.damping;
   out.sliding[k] = r.sliding;
   out.rolling[k] = r.rolling;
@@ -175,8 +173,16 @@ void losses(const ContactModel& model, const UniformPair& uniform, ContactBlock&
 
 std::size_t gather_contacts(const GrainArrays& grains, const UniformPair* uniform, const std::uint32_t* pair_i,
                             const std::uint32_t* pair_j, std::size_t next, std::size_t end, ContactBlock& block) {
-  return uniform ? gather<true>(grains, *uniform, pair_i, pair_j, next, end, block)
-                 : gather<false>(grains, UniformPair{}, pair_i, pair_j, next, end, block);
+  const PairSlots none{nullptr, nullptr, 0};
+  return uniform ? gather<true, false>(grains, *uniform, pair_i, pair_j, next, end, none, block)
+                 : gather<false, false>(grains, UniformPair{}, pair_i, pair_j, next, end, none, block);
+}
+
+std::size_t gather_contacts(const GrainArrays& grains, const UniformPair* uniform, const std::uint32_t* pair_i,
+                            const std::uint32_t* pair_j, std::size_t next, std::size_t end, const PairSlots& slots,
+                            ContactBlock& block) {
+  return uniform ? gather<true, true>(grains, *uniform, pair_i, pair_j, next, end, slots, block)
+                 : gather<false, true>(grains, UniformPair{}, pair_i, pair_j, next, end, slots, block);
 }
 
 void evaluate_losses(const ContactModel& model, const UniformPair* uniform, ContactBlock& half, ContactBlock& full,

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "contact/contact_law.hpp"
 #include "contact/contact_model.hpp"
 #include "state/particles.hpp"
 
@@ -51,6 +52,7 @@ struct ContactBlock {
   int count = 0;  // touching pairs in the block
   alignas(64) std::uint32_t i[kPairBlock], j[kPairBlock];
   alignas(64) std::uint32_t pair[kPairBlock];  // each contact's index k in the pair list
+  alignas(64) std::uint32_t slot[kPairBlock];  // its history slot (a law with pair state only)
   alignas(64) double dx[kPairBlock], dy[kPairBlock], dz[kPairBlock];     // x_i - x_j [m]
   alignas(64) double dvx[kPairBlock], dvy[kPairBlock], dvz[kPairBlock];  // v_i - v_j [m/s]
   alignas(64) double wix[kPairBlock], wiy[kPairBlock], wiz[kPairBlock];  // w_i [rad/s]
@@ -78,6 +80,80 @@ struct BlockLosses {
 // `uniform` may be null (grains differ: per-pair constants).
 std::size_t gather_contacts(const GrainArrays& grains, const UniformPair* uniform, const std::uint32_t* pair_i,
                             const std::uint32_t* pair_j, std::size_t next, std::size_t end, ContactBlock& block);
+
+// A history slot's flag bits: the contact is formed; its evaluation this step
+// left losses for the step's booking.
+inline constexpr unsigned char kSlotFormed = 1, kSlotLossPending = 2;
+
+// The history slots of a pair list, for a law with per-pair state
+// (engine/pair_history.hpp): pair k's slot is index[k], or base + k when
+// index is null; flags[slot] & kSlotFormed says its contact is formed.
+struct PairSlots {
+  const unsigned char* flags;
+  const std::uint32_t* index;
+  std::size_t base;
+
+  std::uint32_t of(std::size_t k) const { return index ? index[k] : static_cast<std::uint32_t>(base + k); }
+};
+
+// The same for a law with per-pair state: a pair is gathered while its
+// grains overlap or its contact is formed (it may hold apart), with its slot.
+std::size_t gather_contacts(const GrainArrays& grains, const UniformPair* uniform, const std::uint32_t* pair_i,
+                            const std::uint32_t* pair_j, std::size_t next, std::size_t end, const PairSlots& slots,
+                            ContactBlock& block);
+
+// Lane k's geometry: the separation and radii of `in`, the relative velocity
+// and spins of `motion` (the same block, or the same pairs gathered from
+// other velocities).
+inline ContactGeometry block_geometry(const ContactBlock& in, const ContactBlock& motion, const PairRadii& radii,
+                                      int k) {
+  const Vec3 d{in.dx[k], in.dy[k], in.dz[k]};
+  return make_contact_geometry(d, norm(d), radii, {motion.dvx[k], motion.dvy[k], motion.dvz[k]},
+                               {motion.wix[k], motion.wiy[k], motion.wiz[k]},
+                               {motion.wjx[k], motion.wjy[k], motion.wjz[k]});
+}
+
+inline PairRadii block_radii(const UniformPair* u, const ContactBlock& in, int k) {
+  return u ? u->radii : PairRadii::of(in.ri[k], in.rj[k]);
+}
+
+inline PairInertia block_inertia(const UniformPair* u, const ContactBlock& in, int k) {
+  return u ? u->inertia : PairInertia{in.mass[k], in.inertia[k]};
+}
+
+// Lane k's results.
+inline void store_lane(BlockForces& out, int k, const ContactForces& f) {
+  out.fx[k] = f.force_i.x;
+  out.fy[k] = f.force_i.y;
+  out.fz[k] = f.force_i.z;
+  out.tix[k] = f.torque_i.x;
+  out.tiy[k] = f.torque_i.y;
+  out.tiz[k] = f.torque_i.z;
+  out.tjx[k] = f.torque_j.x;
+  out.tjy[k] = f.torque_j.y;
+  out.tjz[k] = f.torque_j.z;
+}
+
+// A law with per-pair state for the block's contacts, contact by contact,
+// each with its slot's flag and state (`flags`, `states` indexed by slot;
+// one writer per slot: the pair's evaluator); sets kLossPending in each
+// slot's flag (the step's booking clears it). Returns the contacts still
+// formed after the evaluation. `dt`: the time since the last evaluation.
+template <class Law>
+int evaluate_with_state(const Law& law, const UniformPair* uniform, const ContactBlock& in, unsigned char* flags,
+                        typename Law::PairState* states, double dt, BlockForces& out) {
+  int held = 0;
+  for (int k = 0; k < in.count; ++k) {
+    const std::uint32_t s = in.slot[k];
+    bool formed = (flags[s] & kSlotFormed) != 0;
+    const ContactForces f = law.evaluate(block_geometry(in, in, block_radii(uniform, in, k), k),
+                                         block_inertia(uniform, in, k), dt, formed, states[s]);
+    flags[s] = static_cast<unsigned char>((formed ? kSlotFormed : 0) | kSlotLossPending);
+    held += formed ? 1 : 0;
+    store_lane(out, k, f);
+  }
+  return held;
+}
 
 // The contact law for the block's block.count contacts (lanes up to the next
 // multiple of 8 are padded in `block` and computed, not meaningful).

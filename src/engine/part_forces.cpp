@@ -3,26 +3,56 @@
 #include <algorithm>
 #include <cmath>
 
+#include "contact/contact_laws.hpp"
+
 namespace dustsim {
 
 namespace {
 
+// The slots of pair list `pairs` for a law with per-pair state: pair k's is
+// index[k], or base + k.
+template <class Law>
+PairSlots slots_of(const LawStep<Law>& law, const std::uint32_t* index, std::size_t base) {
+  if constexpr (keeps_pair_state<Law>) return {law.history.flags(), index, base};
+  else return {nullptr, index, base};
+}
+
 // Evaluates the touching pairs among (i[k], j[k]), k in [begin, end), block by
-// block and hands each to write(block, forces, lane); returns their number.
-template <class Write>
-std::size_t each_contact(const GrainArrays& grains, const UniformPair* uniform, const ContactModel& model,
+// block and hands each to write(block, forces, lane); returns the contacts
+// after the evaluation (for a law without state, the pairs that touch; with
+// state, the formed contacts that still hold). A law with state gathers the
+// formed contacts too, and advances each one's slot (`slots`).
+template <class Law, class Write>
+std::size_t each_contact(const GrainArrays& grains, const UniformPair* uniform, const LawStep<Law>& law,
                          const std::uint32_t* i, const std::uint32_t* j, std::size_t begin, std::size_t end,
-                         Write&& write) {
+                         [[maybe_unused]] const PairSlots& slots, Write&& write) {
   ContactBlock in;
   BlockForces b;
   std::size_t contacts = 0;
   for (std::size_t next = begin; next < end;) {
-    next = gather_contacts(grains, uniform, i, j, next, end, in);
-    evaluate_contacts(model, uniform, in, b);
-    contacts += static_cast<std::size_t>(in.count);
+    if constexpr (keeps_pair_state<Law>) {
+      next = gather_contacts(grains, uniform, i, j, next, end, slots, in);
+      contacts += static_cast<std::size_t>(
+          evaluate_with_state(law.law, uniform, in, law.history.flags(), law.history.states(), law.dt, b));
+    } else {
+      next = gather_contacts(grains, uniform, i, j, next, end, in);
+      evaluate_contacts(law.law, uniform, in, b);
+      contacts += static_cast<std::size_t>(in.count);
+    }
     for (int k = 0; k < in.count; ++k) write(in, b, k);
   }
   return contacts;
+}
+
+// The geometry of a pair across the periodic boundary, d = x_i - x_j - shift,
+// with velocities and spins from `v`, `w`.
+ContactGeometry periodic_geometry(const Particles& p, const PeriodicPair& q, const Vec3& d, double distance,
+                                  const Vec3* v, const Vec3* w) {
+  return make_contact_geometry(d, distance, p.radius[q.i], p.radius[q.j], v[q.i], v[q.j], w[q.i], w[q.j]);
+}
+
+PairInertia inertia_of(const Particles& p, std::uint32_t i, std::uint32_t j) {
+  return PairInertia::of(p.inv_mass[i], p.inv_mass[j], p.inv_inertia[i], p.inv_inertia[j]);
 }
 
 }  // namespace
@@ -31,8 +61,11 @@ void PartForces::build(const VerletList& list, const Box& box, const Particles& 
   schedule_.build(list, list.reference_positions(), box);
   cross_.assign(schedule_.cross_slots(), CrossShare{});
   std::size_t largest_part = 0;
-  for (int t = 0; t < schedule_.parts(); ++t)
+  periodic_pairs_ = 0;
+  for (int t = 0; t < schedule_.parts(); ++t) {
     largest_part = std::max(largest_part, schedule_.part(t).last_grain - schedule_.part(t).first_grain);
+    for (const PeriodicPair& q : schedule_.part(t).periodic) periodic_pairs_ += q.write_i ? 1 : 0;
+  }
   // One part's worth for each thread.
   scratch_stride_ = largest_part;
   const std::size_t slices = static_cast<std::size_t>(std::max(threads, 1));
@@ -41,6 +74,8 @@ void PartForces::build(const VerletList& list, const Box& box, const Particles& 
   uniform_ = UniformPair::detect(p);
   full_velocity_.resize(p.size());
   full_spin_.resize(p.size());
+  periodic_result_.assign(periodic_pairs_, ContactForces{});
+  periodic_contact_.assign(periodic_pairs_, 0);
 }
 
 void PartForces::prepare_full_step(int t, const Particles& p, double dt) {
@@ -52,52 +87,89 @@ void PartForces::prepare_full_step(int t, const Particles& p, double dt) {
   }
 }
 
-void PartForces::book_losses(int t, const Particles& p, const ContactModel& model, Dissipation& lost) const {
-  const ForcePart& part = schedule_.part(t);
-  const UniformPair* uniform = uniform_ ? &*uniform_ : nullptr;
-  const GrainArrays half = GrainArrays::of(p);
-  GrainArrays full = half;
-  full.velocity = &full_velocity_.data()->x;
-  full.spin = &full_spin_.data()->x;
-  ContactModel::LossRates sum;
-  const auto add = [&](const ContactModel::LossRates& r) {
-    sum.damping += r.damping;
-    sum.sliding += r.sliding;
-    sum.rolling += r.rolling;
-    sum.twisting += r.twisting;
-  };
-  // In list order, block by block: the same pairs gathered twice, with the
-  // step's and with the full-step velocities (the positions, and so the
-  // touching pairs, are the same).
-  ContactBlock a, b;
-  BlockLosses out;
-  for (const PairList* list : {&part.both, &part.own_i})
-    for (std::size_t next = 0; next < list->size();) {
-      const std::size_t after = gather_contacts(half, uniform, list->i.data(), list->j.data(), next, list->size(), a);
-      gather_contacts(full, uniform, list->i.data(), list->j.data(), next, list->size(), b);
-      next = after;
-      evaluate_losses(model, uniform, a, b, out);
-      for (int k = 0; k < a.count; ++k) add({out.damping[k], out.sliding[k], out.rolling[k], out.twisting[k]});
+template <class Law>
+void PartForces::book_losses(int t, const Particles& p, const LawStep<Law>& law, Dissipation& lost) const {
+  if constexpr (keeps_pair_state<Law>) {
+    book_stateful(t, p, law, lost);
+    return;
+  } else {
+    const ForcePart& part = schedule_.part(t);
+    const UniformPair* uniform = uniform_ ? &*uniform_ : nullptr;
+    const GrainArrays half = GrainArrays::of(p);
+    GrainArrays full = half;
+    full.velocity = &full_velocity_.data()->x;
+    full.spin = &full_spin_.data()->x;
+    typename Law::LossRates sum;
+    const auto add = [&](const typename Law::LossRates& r) {
+      sum.damping += r.damping;
+      sum.sliding += r.sliding;
+      sum.rolling += r.rolling;
+      sum.twisting += r.twisting;
+    };
+    // In list order, block by block: the same pairs gathered twice, with the
+    // step's and with the full-step velocities (the positions, and so the
+    // touching pairs, are the same).
+    ContactBlock a, b;
+    BlockLosses out;
+    for (const PairList* list : {&part.both, &part.own_i})
+      for (std::size_t next = 0; next < list->size();) {
+        const std::size_t after =
+            gather_contacts(half, uniform, list->i.data(), list->j.data(), next, list->size(), a);
+        gather_contacts(full, uniform, list->i.data(), list->j.data(), next, list->size(), b);
+        next = after;
+        evaluate_losses(law.law, uniform, a, b, out);
+        for (int k = 0; k < a.count; ++k) add({out.damping[k], out.sliding[k], out.rolling[k], out.twisting[k]});
+      }
+    for (const PeriodicPair& q : part.periodic) {
+      if (!q.write_i) continue;  // booked by the part owning i
+      const Vec3 d = p.position[q.i] - p.position[q.j] - q.shift;
+      const PairRadii radii = PairRadii::of(p.radius[q.i], p.radius[q.j]);
+      const double d2 = norm2(d);
+      if (!(d2 < radii.reach * radii.reach)) continue;
+      const double distance = std::sqrt(d2);
+      const ContactGeometry g = make_contact_geometry(d, distance, radii, p.velocity[q.i] - p.velocity[q.j],
+                                                      p.spin[q.i], p.spin[q.j]);
+      const ContactGeometry f = make_contact_geometry(d, distance, radii, full_velocity_[q.i] - full_velocity_[q.j],
+                                                      full_spin_[q.i], full_spin_[q.j]);
+      add(law.law.loss_rates(g, inertia_of(p, q.i, q.j), f));
     }
-  for (const PeriodicPair& q : part.periodic) {
-    if (!q.write_i) continue;  // booked by the part owning i
-    const Vec3 d = p.position[q.i] - p.position[q.j] - q.shift;
-    const PairRadii radii = PairRadii::of(p.radius[q.i], p.radius[q.j]);
-    const double d2 = norm2(d);
-    if (!(d2 < radii.reach * radii.reach)) continue;
-    const double distance = std::sqrt(d2);
-    const ContactGeometry g = make_contact_geometry(d, distance, radii, p.velocity[q.i] - p.velocity[q.j],
-                                                    p.spin[q.i], p.spin[q.j]);
-    const ContactGeometry f = make_contact_geometry(d, distance, radii, full_velocity_[q.i] - full_velocity_[q.j],
-                                                    full_spin_[q.i], full_spin_[q.j]);
-    add(model.loss_rates(g, PairInertia::of(p.inv_mass[q.i], p.inv_mass[q.j], p.inv_inertia[q.i], p.inv_inertia[q.j]),
-                         f));
+    const double dt = law.dt;
+    lost.damping += dt * sum.damping;
+    lost.sliding += dt * sum.sliding;
+    lost.rolling += dt * sum.rolling;
+    lost.twisting += dt * sum.twisting;
   }
-  const double dt = model.time_step();
-  lost.damping += dt * sum.damping;
-  lost.sliding += dt * sum.sliding;
-  lost.rolling += dt * sum.rolling;
-  lost.twisting += dt * sum.twisting;
+}
+
+template <class Law>
+void PartForces::book_stateful(int t, const Particles& p, const LawStep<Law>& law, Dissipation& lost) const {
+  const ForcePart& part = schedule_.part(t);
+  unsigned char* flags = law.history.flags();
+  typename Law::PairState* states = law.history.states();
+  // Slot s of pair (i, j) with separation d: what its evaluation lost, and
+  // for a contact still formed the work of its loads at the full-step velocities.
+  const auto book = [&](std::uint32_t s, std::uint32_t i, std::uint32_t j, const Vec3& d) {
+    if (!(flags[s] & kSlotLossPending)) return;
+    flags[s] = static_cast<unsigned char>(flags[s] & kSlotFormed);
+    Dissipation pair = states[s].lost;
+    if (flags[s] & kSlotFormed) {
+      const ContactGeometry g = make_contact_geometry(d, norm(d), p.radius[i], p.radius[j], full_velocity_[i],
+                                                      full_velocity_[j], full_spin_[i], full_spin_[j]);
+      pair += law.law.work_lost(g, states[s], law.dt);
+    }
+    lost += pair;
+  };
+  const std::size_t both = law.history.both_first(t);
+  for (std::size_t k = 0; k < part.both.size(); ++k)
+    book(static_cast<std::uint32_t>(both + k), part.both.i[k], part.both.j[k],
+         p.position[part.both.i[k]] - p.position[part.both.j[k]]);
+  for (std::size_t k = 0; k < part.own_i.size(); ++k)
+    book(static_cast<std::uint32_t>(part.first_cross + k), part.own_i.i[k], part.own_i.j[k],
+         p.position[part.own_i.i[k]] - p.position[part.own_i.j[k]]);
+  for (std::size_t k = 0; k < part.periodic.size(); ++k) {
+    const PeriodicPair& q = part.periodic[k];
+    if (q.write_i) book(law.history.periodic_slot(t, k), q.i, q.j, p.position[q.i] - p.position[q.j] - q.shift);
+  }
 }
 
 void PartForces::complete(int t, ForceSlice out) const {
@@ -121,26 +193,60 @@ void PartForces::find_faces(const std::vector<int>& split) {
   face_touching_.resize(faces_.size());
 }
 
-void PartForces::evaluate_faces(std::size_t begin, std::size_t end, const Particles& p, const ContactModel& model) {
+template <class Law>
+void PartForces::evaluate_faces(std::size_t begin, std::size_t end, const Particles& p, const LawStep<Law>& law) {
   for (std::size_t f = begin; f < end; ++f) {
     face_touching_[f] = 0;
     cross_[faces_.slot[f]] = CrossShare{};  // pairs apart leave nothing
   }
   const UniformPair* uniform = uniform_ ? &*uniform_ : nullptr;
-  // The same arithmetic as the sweep's own_i pairs (evaluate_listed): the same bits.
-  each_contact(GrainArrays::of(p), uniform, model, faces_.pairs.i.data(), faces_.pairs.j.data(), begin, end,
-               [&](const ContactBlock& in, const BlockForces& b, int k) {
-                 const Vec3 force{b.fx[k], b.fy[k], b.fz[k]};
-                 face_touching_[in.pair[k]] = 1;
-                 face_share_[in.pair[k]] = {force, Vec3{b.tix[k], b.tiy[k], b.tiz[k]}};
-                 cross_[faces_.slot[in.pair[k]]] = {-force, Vec3{b.tjx[k], b.tjy[k], b.tjz[k]}};
-               });
+  // The same arithmetic as the sweep's own_i pairs (evaluate_listed): the same
+  // bits. A face pair's history slot is its cross slot (pair_history.hpp).
+  const auto write = [&](const ContactBlock& in, const BlockForces& b, int k) {
+    const Vec3 force{b.fx[k], b.fy[k], b.fz[k]};
+    // Evaluated (bit 0); a contact after (bit 1: a law with state sets it below).
+    face_touching_[in.pair[k]] = keeps_pair_state<Law> ? 1 : 3;
+    face_share_[in.pair[k]] = {force, Vec3{b.tix[k], b.tiy[k], b.tiz[k]}};
+    cross_[faces_.slot[in.pair[k]]] = {-force, Vec3{b.tjx[k], b.tjy[k], b.tjz[k]}};
+  };
+  each_contact(GrainArrays::of(p), uniform, law, faces_.pairs.i.data(), faces_.pairs.j.data(), begin, end,
+               slots_of(law, faces_.slot.data(), 0), write);
+  if constexpr (keeps_pair_state<Law>)
+    for (std::size_t f = begin; f < end; ++f)
+      if (face_touching_[f] && law.history.formed(faces_.slot[f])) face_touching_[f] |= 2;
+}
+
+template <class Law>
+void PartForces::evaluate_periodic_ahead(int t, const Particles& p, const LawStep<Law>& law) {
+  if constexpr (keeps_pair_state<Law>) {
+    const ForcePart& part = schedule_.part(t);
+    unsigned char* flags = law.history.flags();
+    for (std::size_t k = 0; k < part.periodic.size(); ++k) {
+      const PeriodicPair& q = part.periodic[k];
+      if (!q.write_i) continue;
+      const std::uint32_t s = law.history.periodic_slot(t, k);
+      const std::size_t r = s - law.history.periodic_first();
+      const Vec3 d = p.position[q.i] - p.position[q.j] - q.shift;
+      const double reach = p.radius[q.i] + p.radius[q.j];
+      const double d2 = norm2(d);
+      bool formed = (flags[s] & kSlotFormed) != 0;
+      periodic_result_[r] = ContactForces{};
+      periodic_contact_[r] = 0;
+      if (!(d2 < reach * reach) && !formed) continue;
+      periodic_result_[r] = law.law.evaluate(
+          periodic_geometry(p, q, d, std::sqrt(d2), p.velocity.data(), p.spin.data()), inertia_of(p, q.i, q.j),
+          law.dt, formed, law.history.states()[s]);
+      flags[s] = static_cast<unsigned char>((formed ? kSlotFormed : 0) | kSlotLossPending);
+      periodic_contact_[r] = formed ? 1 : 0;
+    }
+  }
 }
 
 // The additions to each grain come in a fixed order: pairs within the part,
 // pairs into later parts (the face pairs' shares last among them, as the whole
 // list would give them), then periodic pairs.
-std::size_t PartForces::evaluate(int t, const Particles& p, const ContactModel& model, ForceSlice out,
+template <class Law>
+std::size_t PartForces::evaluate(int t, const Particles& p, const LawStep<Law>& law, ForceSlice out,
                                  bool with_faces) {
   const ForcePart& part = schedule_.part(t);
   const std::size_t count = part.last_grain - part.first_grain;
@@ -149,12 +255,13 @@ std::size_t PartForces::evaluate(int t, const Particles& p, const ContactModel& 
   // own_i pairs from `cut` on are face pairs, evaluated before (evaluate_faces).
   const bool faces = with_faces && faces_.size() > 0;
   const std::size_t cut = faces ? faces_.cut[t] : part.own_i.size();
-  std::size_t contacts = evaluate_listed(t, p, model, out, cut);
+  std::size_t contacts = evaluate_listed(t, p, law, out, cut);
   if (faces) contacts += add_face_shares(t, out, cut);
-  return contacts + evaluate_periodic(t, p, model, out);
+  return contacts + evaluate_periodic(t, p, law, out);
 }
 
-std::size_t PartForces::evaluate_listed(int t, const Particles& p, const ContactModel& model, ForceSlice out,
+template <class Law>
+std::size_t PartForces::evaluate_listed(int t, const Particles& p, const LawStep<Law>& law, ForceSlice out,
                                         std::size_t cut) {
   const ForcePart& part = schedule_.part(t);
   const std::size_t first = part.first_grain;
@@ -165,15 +272,19 @@ std::size_t PartForces::evaluate_listed(int t, const Particles& p, const Contact
   std::fill(cross, cross + cut, CrossShare{});  // pairs apart leave nothing
   const GrainArrays grains = GrainArrays::of(p);
   const UniformPair* uniform = uniform_ ? &*uniform_ : nullptr;
-  std::size_t contacts = each_contact(grains, uniform, model, part.both.i.data(), part.both.j.data(), 0,
-                                      part.both.size(), [&](const ContactBlock& in, const BlockForces& b, int k) {
+  std::size_t both_first = 0;
+  if constexpr (keeps_pair_state<Law>) both_first = law.history.both_first(t);
+  std::size_t contacts = each_contact(grains, uniform, law, part.both.i.data(), part.both.j.data(), 0,
+                                      part.both.size(), slots_of(law, nullptr, both_first),
+                                      [&](const ContactBlock& in, const BlockForces& b, int k) {
                                         const Vec3 f{b.fx[k], b.fy[k], b.fz[k]};
                                         force[in.i[k] - first] += f;
                                         force[in.j[k] - first] -= f;
                                         torque[in.i[k] - first] += Vec3{b.tix[k], b.tiy[k], b.tiz[k]};
                                         torque[in.j[k] - first] += Vec3{b.tjx[k], b.tjy[k], b.tjz[k]};
                                       });
-  contacts += each_contact(grains, uniform, model, part.own_i.i.data(), part.own_i.j.data(), 0, cut,
+  contacts += each_contact(grains, uniform, law, part.own_i.i.data(), part.own_i.j.data(), 0, cut,
+                           slots_of(law, nullptr, part.first_cross),
                            [&](const ContactBlock& in, const BlockForces& b, int k) {
                              const Vec3 f{b.fx[k], b.fy[k], b.fz[k]};
                              force[in.i[k] - first] += f;
@@ -194,26 +305,34 @@ std::size_t PartForces::add_face_shares(int t, ForceSlice out, std::size_t cut) 
     const CrossShare& share = face_share_[f];
     out.force[part.own_i.i[k] - part.first_grain] += share.force;
     out.torque[part.own_i.i[k] - part.first_grain] += share.torque;
-    ++contacts;
+    contacts += face_touching_[f] >> 1;
   }
   return contacts;
 }
 
-std::size_t PartForces::evaluate_periodic(int t, const Particles& p, const ContactModel& model,
+template <class Law>
+std::size_t PartForces::evaluate_periodic(int t, const Particles& p, const LawStep<Law>& law,
                                           ForceSlice out) const {
   const ForcePart& part = schedule_.part(t);
   const std::size_t first = part.first_grain;
   std::size_t contacts = 0;
-  for (const PeriodicPair& q : part.periodic) {
-    const Vec3 d = p.position[q.i] - p.position[q.j] - q.shift;
-    const double reach = p.radius[q.i] + p.radius[q.j];
-    const double d2 = norm2(d);
-    if (d2 >= reach * reach) continue;
-    if (q.write_i) ++contacts;
-    const ContactGeometry g = make_contact_geometry(d, std::sqrt(d2), p.radius[q.i], p.radius[q.j], p.velocity[q.i],
-                                                    p.velocity[q.j], p.spin[q.i], p.spin[q.j]);
-    const ContactForces f = model.evaluate(
-        g, PairInertia::of(p.inv_mass[q.i], p.inv_mass[q.j], p.inv_inertia[q.i], p.inv_inertia[q.j]));
+  for (std::size_t k = 0; k < part.periodic.size(); ++k) {
+    const PeriodicPair& q = part.periodic[k];
+    ContactForces f;
+    if constexpr (keeps_pair_state<Law>) {
+      // Evaluated before the sweep (evaluate_periodic_ahead).
+      const std::size_t r = law.history.periodic_slot(t, k) - law.history.periodic_first();
+      if (q.write_i) contacts += periodic_contact_[r];
+      f = periodic_result_[r];
+    } else {
+      const Vec3 d = p.position[q.i] - p.position[q.j] - q.shift;
+      const double reach = p.radius[q.i] + p.radius[q.j];
+      const double d2 = norm2(d);
+      if (d2 >= reach * reach) continue;
+      if (q.write_i) ++contacts;
+      f = law.law.evaluate(periodic_geometry(p, q, d, std::sqrt(d2), p.velocity.data(), p.spin.data()),
+                           inertia_of(p, q.i, q.j));
+    }
     if (q.write_i) {
       out.force[q.i - first] += f.force_i;
       out.torque[q.i - first] += f.torque_i;
@@ -225,5 +344,14 @@ std::size_t PartForces::evaluate_periodic(int t, const Particles& p, const Conta
   }
   return contacts;
 }
+
+// The pair path for every registered law.
+#define DUSTSIM_PART_FORCES_FOR(Law)                                                                          \
+  template std::size_t PartForces::evaluate<Law>(int, const Particles&, const LawStep<Law>&, ForceSlice, bool); \
+  template void PartForces::evaluate_faces<Law>(std::size_t, std::size_t, const Particles&, const LawStep<Law>&); \
+  template void PartForces::evaluate_periodic_ahead<Law>(int, const Particles&, const LawStep<Law>&);            \
+  template void PartForces::book_losses<Law>(int, const Particles&, const LawStep<Law>&, Dissipation&) const;
+DUSTSIM_CONTACT_LAWS(DUSTSIM_PART_FORCES_FOR)
+#undef DUSTSIM_PART_FORCES_FOR
 
 }  // namespace dustsim

@@ -147,8 +147,7 @@ std::string conflict_with(const Checkpoint& c, const std::string& path, const st
 
 Simulation start_or_resume(Config& config, const JobOptions& options, RunContext& ctx, ResumedFrom& resumed) {
   const std::string& dir = options.out_dir;
-  const bool history = config.model.contact == kJkrDtLaw;
-  const ContactModel model(config.material, config.model);
+  const ContactLaw contact_law = make_contact_law(config.material, config.model);
   if (options.resume) {
     const std::string path = path_in(dir, "checkpoint.bin");
     Checkpoint c = read_checkpoint(path);
@@ -181,18 +180,15 @@ Simulation start_or_resume(Config& config, const JobOptions& options, RunContext
     Simulation::Restart restart{resumed.step, std::move(c.reference_positions)};
     restart.dissipated = dissipation_from_json(c.metadata.value("dissipated", nlohmann::json::object()));
     restart.neighbor_builds = c.metadata.value("neighbor_builds", std::uint64_t{0});
-    if (!history) return Simulation(std::move(c.particles), box, model, config.engine, restart);
     restart.history = history_from_json(c.metadata.value("history", nlohmann::json::array()));
-    return Simulation(std::move(c.particles), box, JkrDtModel(config.material, config.model), config.engine, restart);
+    return Simulation(std::move(c.particles), box, contact_law, config.engine, restart);
   }
   prepare_new_run_folder(dir, options.overwrite);
   CollisionSetup setup = set_up_collision(config.material, config.collision, config.model);
   ctx.setup = setup_json(setup, config.collision);
   config.collision.box = setup.box.side;
   write_text_atomically(path_in(dir, "config.toml"), to_toml_text(config));
-  Simulation sim = history ? Simulation(std::move(setup.particles), setup.box,
-                                        JkrDtModel(config.material, config.model), config.engine)
-                           : Simulation(std::move(setup.particles), setup.box, model, config.engine);
+  Simulation sim(std::move(setup.particles), setup.box, contact_law, config.engine);
   const Energies e0 = sim.energies();
   ctx.initial_energy = e0.total();
   ctx.initial_kinetic = e0.translational + e0.rotational;

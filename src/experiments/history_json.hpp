@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "contact/jkr_dt_model.hpp"
-#include "engine/history_forces.hpp"
+#include "engine/simulation.hpp"
 
 namespace dustsim {
 

@@ -26,12 +26,12 @@ std::string path_in(const std::string& dir, const std::string& name) { return (s
 nlohmann::json state_metadata(const Simulation& sim, const Material& mat) {
   return {{"kind", "state"}, {"density", mat.density}, {"box", sim.box().side}, {"periodic", sim.box().periodic},
           {"step", sim.steps()}, {"time", sim.time()}, {"time_step", sim.time_step()},
-          {"contact_law", sim.history() ? kJkrDtLaw : kRingl2012Law}};
+          {"contact_law", sim.law_name()}};
 }
 
 nlohmann::json state_file_metadata(const Simulation& sim, const Material& mat) {
   nlohmann::json meta = state_metadata(sim, mat);
-  if (sim.history()) {
+  if (sim.keeps_pair_state()) {
     const Particles& p = sim.particles();
     nlohmann::json contacts = nlohmann::json::array();
     for (const auto& [i, j] : sim.contact_pairs()) contacts.push_back({p.id[i], p.id[j]});
@@ -155,7 +155,7 @@ void save_checkpoint(const std::string& dir, const Simulation& sim, const Materi
   c.metadata["touched"] = ctx.touched;
   const std::optional<double> wall = ctx.wall_seconds();
   c.metadata["wall_seconds"] = wall ? nlohmann::json(*wall) : nlohmann::json(nullptr);
-  if (const HistoryForces* h = sim.history()) c.metadata["history"] = history_to_json(h->entries());
+  if (sim.keeps_pair_state()) c.metadata["history"] = history_to_json(sim.history_entries());
   if (sim.books_losses()) c.metadata["dissipated"] = to_json(sim.dissipated());
   c.particles = sim.particles();
   c.reference_positions = sim.neighbors().reference_positions();

@@ -26,8 +26,7 @@ Simulation make_pair(const Material& mat, const ModelSettings& settings, const V
   sim.skin = 0.1 * mat.grain_radius;
   sim.sort_grains = false;  // grain 0 stays grain 0: the analysis below reads them by index
   sim.energy_by_mechanism = true;  // two grains: the bookkeeping costs nothing worth saving
-  if (settings.contact == kJkrDtLaw) return Simulation(std::move(p), Box{kBoxSide}, JkrDtModel(mat, settings), sim);
-  return Simulation(std::move(p), Box{kBoxSide}, ContactModel(mat, settings), sim);
+  return Simulation(std::move(p), Box{kBoxSide}, make_contact_law(mat, settings), sim);
 }
 
 // The overlap at which a touching pair lets go: 0 under the ringl2012 law,
@@ -39,7 +38,7 @@ double release_overlap(const Material& mat, const ModelSettings& settings) {
 // Whether the pair has not let go after the last step: its overlap not
 // negative (ringl2012) or its contact formed (jkr-dt).
 bool in_contact(const Simulation& sim, double overlap) {
-  return sim.history_law() ? sim.contact_count() > 0 : overlap >= 0.0;
+  return sim.keeps_pair_state() ? sim.contact_count() > 0 : overlap >= 0.0;
 }
 
 struct PairState {

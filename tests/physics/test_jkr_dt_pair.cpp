@@ -1,4 +1,4 @@
-// The jkr-dt law in the engine (engine/history_forces.hpp; docs/model.md,
+// The jkr-dt law in the engine (its pair state in engine/pair_history.hpp; docs/model.md,
 // "The jkr-dt law"): two-grain runs against the law's closed forms, the
 // energy balance with every mechanism's loss, and contact history that
 // survives neighbour-list rebuilds and grain re-sorting, at one and two
@@ -149,7 +149,7 @@ TEST(JkrDtPair, EnergyBalanceBooksEveryMechanism) {
   const double e0 = sim.energies().total();
   sim.run(200000);  // 1 us
   const Energies e = sim.energies();
-  const Dissipation& lost = sim.history()->dissipated();
+  const Dissipation& lost = sim.dissipated();
   EXPECT_GT(lost.damping, 0.0);
   EXPECT_GT(lost.forming, 0.0);
   EXPECT_GT(lost.sliding + lost.rolling + lost.twisting, 0.0) << "no spring yielded";
@@ -185,8 +185,8 @@ TEST(JkrDtPair, HistorySurvivesNeighbourListRebuilds) {
     EXPECT_LT(deepest, -0.9 * kScales.critical_separation);  // it came near the break
     EXPECT_EQ(often.particles().position, never.particles().position);
     EXPECT_EQ(often.particles().spin, never.particles().spin);
-    const JkrDtContact* a = often.history()->find(0, 1);
-    const JkrDtContact* b = never.history()->find(0, 1);
+    const JkrDtContact* a = often.pair_state<JkrDtContact>(0, 1);
+    const JkrDtContact* b = never.pair_state<JkrDtContact>(0, 1);
     ASSERT_TRUE(a && b);
     EXPECT_EQ(a->springs.pointer_i, b->springs.pointer_i);
     EXPECT_EQ(a->springs.twist, b->springs.twist);
@@ -194,9 +194,9 @@ TEST(JkrDtPair, HistorySurvivesNeighbourListRebuilds) {
   }
 }
 
-// A block of 10 x 10 x 10 grains at the JKR bond distance with random
-// velocities and spins (about 3000 listed pairs: the pairs go to two threads,
-// kParallelPairs): contacts form, stretch, yield and break; re-sorted at
+// A block of 13 x 13 x 13 grains at the JKR bond distance with random
+// velocities and spins (2197 grains: two parts of the force schedule, one per
+// thread, with face pairs between them): contacts form, stretch, yield and break; re-sorted at
 // every rebuild, the run gives the same bits at one and two threads, and its
 // formed contacts are those of the ids (re-sorting changes the indices, not
 // the contacts).
@@ -209,16 +209,16 @@ TEST(JkrDtPair, ManyGrainsGiveTheSameBitsAtOneAndTwoThreads) {
       return static_cast<double>(state >> 11) * 0x1.0p-53 * 2.0 - 1.0;
     };
     const double spacing = 2.0 * kR - kScales.equilibrium_overlap();
-    for (int x = 0; x < 10; ++x)
-      for (int y = 0; y < 10; ++y)
-        for (int z = 0; z < 10; ++z)
-          p.add(kCentre + spacing * Vec3{x - 4.5, y - 4.5, z - 4.5}, 0.3 * Vec3{uniform(), uniform(), uniform()}, kR,
+    for (int x = 0; x < 13; ++x)
+      for (int y = 0; y < 13; ++y)
+        for (int z = 0; z < 13; ++z)
+          p.add(kCentre + spacing * Vec3{x - 6.0, y - 6.0, z - 6.0}, 0.3 * Vec3{uniform(), uniform(), uniform()}, kR,
                 kSilica.density, 0, 3e5 * Vec3{uniform(), uniform(), uniform()});
     SimulationSettings ss;
     ss.skin = 0.002 * kR;  // 1.5 nm > delta_c: a rebuild about every 50 steps
     ss.threads = threads;
     Simulation sim(std::move(p), Box{kBox}, JkrDtModel(kSilica, jkr_settings()), ss);
-    EXPECT_GE(sim.history()->formed_count(), 2500u);
+    EXPECT_GE(sim.contact_count(), 6000u);  // 3 x 13 x 13 x 12 = 6084 bonds
     sim.run(400);
     return sim;
   };
@@ -228,9 +228,9 @@ TEST(JkrDtPair, ManyGrainsGiveTheSameBitsAtOneAndTwoThreads) {
   EXPECT_EQ(one.particles().position, two.particles().position);
   EXPECT_EQ(one.particles().spin, two.particles().spin);
   EXPECT_EQ(one.contact_count(), two.contact_count());
-  EXPECT_GT(one.contact_count(), 2000u);
-  const Dissipation& a = one.history()->dissipated();
-  const Dissipation& b = two.history()->dissipated();
+  EXPECT_GT(one.contact_count(), 4000u);
+  const Dissipation& a = one.dissipated();
+  const Dissipation& b = two.dissipated();
   EXPECT_EQ(a.damping, b.damping);
   EXPECT_EQ(a.sliding, b.sliding);
   EXPECT_EQ(a.rolling, b.rolling);
@@ -263,7 +263,7 @@ TEST(JkrDtPair, TwistingAndRollingEachBookTheirOwnLoss) {
     const Energies e0 = sim.energies();
     sim.run(c.steps);
     const double drop = e0.total() - sim.energies().total();
-    const Dissipation& lost = sim.history()->dissipated();
+    const Dissipation& lost = sim.dissipated();
     ASSERT_GT(drop, 0.5 * e0.rotational) << c.name;  // most of the spin's energy is gone
     EXPECT_NEAR(lost.total() / drop, 1.0, 1e-4) << c.name;
     const double own = lost.*c.mechanism;
@@ -304,7 +304,7 @@ ClusterBalance jkr_cluster_balance(bool damping, double dt) {
   Simulation sim(std::move(setup.particles), setup.box, JkrDtModel(kSilica, law), ss);
   const double e0 = sim.energies().total();
   sim.run(static_cast<std::uint64_t>(std::llround(1e-6 / dt)));
-  return {e0 - sim.energies().total(), sim.history()->dissipated().total()};
+  return {e0 - sim.energies().total(), sim.dissipated().total()};
 }
 
 TEST(JkrDtCollision, BookedLossesAreTheEnergyDrop) {
@@ -326,37 +326,32 @@ TEST(JkrDtCollision, BookedLossesAreTheEnergyDrop) {
 // the same force and torque before and after (to round-off: the pair's
 // arithmetic runs with i and j exchanged).
 TEST(JkrDtPair, AFlippedPairKeepsItsLoads) {
-  const JkrDtModel law(kSilica, jkr_settings());
-  const Box box{kBox};
+  SimulationSettings ss;
+  ss.skin = 0.1 * kR;
+  ss.sort_grains = false;
   Particles p;
   p.add(kCentre, {}, kR, kSilica.density, 0, {2e5, 0, 1e5});
   p.add(kCentre + Vec3{2.0 * kR - kScales.equilibrium_overlap(), 0, 0}, {}, kR, kSilica.density, 1, {0, -3e5, 2e5});
-  VerletList list(0.1 * kR);
-  list.build(p, box);
-  HistoryForces h;
-  h.build(list, p, box, law);
-  h.evaluate(p, box, law, 0.0, 1);
-  for (int k = 0; k < 200; ++k) h.evaluate(p, box, law, 50e-12, 1);  // the spins load every spring
+  Simulation sim(std::move(p), Box{kBox}, JkrDtModel(kSilica, jkr_settings(false)), ss);
+  sim.run(200);  // the spins load every spring
   // The reference: the same state evaluated once more without the flip.
-  Particles ref = p;
-  HistoryForces h_ref = h;
-  h_ref.evaluate(ref, box, law, 0.0, 1);
-  const JkrDtContact before = *h_ref.find(0, 1);
+  Simulation ref = sim;
+  ref.refresh();
+  const JkrDtContact before = *ref.pair_state<JkrDtContact>(0, 1);
   ASSERT_NE(before.springs.twist, 0.0);
-  const Vec3 f0 = ref.force[0], t0 = ref.torque[0], t1 = ref.torque[1];
-  permute(p, {1, 0});  // grain id 1 is now index 0
-  list.build(p, box);
-  h.build(list, p, box, law);
-  h.evaluate(p, box, law, 0.0, 1);
-  ASSERT_EQ(p.id[0], 1u);
-  const JkrDtContact* after = h.find(0, 1);
+  const Vec3 f0 = ref.particles().force[0], t0 = ref.particles().torque[0], t1 = ref.particles().torque[1];
+  permute(sim.particles(), {1, 0});  // grain id 1 is now index 0
+  sim.refresh();
+  const Particles& q = sim.particles();
+  ASSERT_EQ(q.id[0], 1u);
+  const JkrDtContact* after = sim.pair_state<JkrDtContact>(0, 1);
   ASSERT_NE(after, nullptr);
   EXPECT_EQ(after->springs.pointer_i, before.springs.pointer_j);
   EXPECT_EQ(after->springs.pointer_j, before.springs.pointer_i);
   EXPECT_EQ(after->springs.twist, before.springs.twist);
-  EXPECT_LT(norm(p.force[1] - f0), 1e-12 * norm(f0));
-  EXPECT_LT(norm(p.torque[1] - t0), 1e-12 * norm(t0));
-  EXPECT_LT(norm(p.torque[0] - t1), 1e-12 * norm(t1));
+  EXPECT_LT(norm(q.force[1] - f0), 1e-12 * norm(f0));
+  EXPECT_LT(norm(q.torque[1] - t0), 1e-12 * norm(t0));
+  EXPECT_LT(norm(q.torque[0] - t1), 1e-12 * norm(t1));
   EXPECT_GT(norm(t0), 0.0);
 }
 

@@ -1,0 +1,42 @@
+#pragma once
+// What the engine asks of a contact law (docs/architecture.md, "A contact
+// law"). The engine's pair path (the blocked gather, the evaluation, the
+// scatter into parts, the threads, the drift bounds, the face and periodic
+// pairs, the per-pair history store) is written once and instantiated per law
+// (engine/part_forces.cpp): the law is a template argument chosen once per run,
+// never a virtual call per pair.
+//
+// A law declares
+//   - its parameters and derived constants: built once from Material and
+//     ModelSettings, validated there (InputError naming the key);
+//   - `PairState`: what it keeps per pair between steps, or NoPairState. A law
+//     with state gets one engine-owned slot per listed pair (PairHistory),
+//     carried by the grains' ids across list rebuilds, re-sorts, removals and
+//     checkpoints; a law without state pays nothing for it;
+//   - `holding_range(R_red)`: how far beyond touching (negative overlap) a
+//     contact may hold [m] (0: only overlapping pairs interact); the engine
+//     requires a skin beyond it for the pairs' largest R_red;
+//   - `kAlwaysBooksLosses`: whether its bookkeeping of losses by mechanism is
+//     part of its evaluation (otherwise output.energy_by_mechanism decides);
+//   - `bind_time_step(dt)`: the integrator's time step, handed to the law
+//     once before it evaluates (a law that derives rates from dt does so there).
+// and gives for a pair, from its ContactGeometry (contact/geometry.hpp):
+//   - the force on i and the torques on i and j (ContactForces; on j the force
+//     is minus that on i);
+//   - the contact's energy relative to separated grains;
+//   - its losses by mechanism (Dissipation), either as rates at the full-step
+//     velocities (a law without state: `loss_rates`) or, for a law with state,
+//     what its evaluation lost plus the work of its dissipative loads over the
+//     step (`work_lost`).
+#include <type_traits>
+
+namespace dustsim {
+
+// The per-pair state of a law that keeps none.
+struct NoPairState {};
+
+// Whether a law keeps state per pair (and so gets a history slot per listed pair).
+template <class Law>
+inline constexpr bool keeps_pair_state = !std::is_same_v<typename Law::PairState, NoPairState>;
+
+}  // namespace dustsim
