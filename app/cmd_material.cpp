@@ -54,7 +54,7 @@ void print_table(const Config& c) {
   fmt::print("  v_frag (dimer break-up)    {:.4f} m/s relative, {:.4f} m/s per grain\n", law.vfrag.relative,
              law.vfrag.per_grain);
   fmt::print("  break-up energy E_break    {:.4g} J\n", law.vfrag.break_energy);
-  if (c.model.contact != kJkrDtLaw) return;
+  if (c.model.contact != kJkrSpringsLaw) return;
   // The jkr-dt law's own constants (docs/model.md, "The jkr-dt law"); the
   // derived f_adh, D_r and E_roll above are the reference law's.
   const nlohmann::json k = jkr_constants_json(m, c.model);

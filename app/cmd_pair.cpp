@@ -38,7 +38,7 @@ void register_pair(CLI::App& app) {
       nlohmann::json j = to_json(r);
       j["speed"] = opts->spec.speed;
       j["offset"] = opts->spec.offset;
-      if (c.model.contact == kJkrDtLaw) j["jkr"] = jkr_constants_json(c.material, c.model);
+      if (c.model.contact == kJkrSpringsLaw) j["jkr"] = jkr_constants_json(c.material, c.model);
       j["material"] = section_json(c, "material");
       j["model"] = section_json(c, "model");
       j["code"] = version_json();

@@ -6,6 +6,7 @@
 
 #include "common.hpp"
 #include "core/error.hpp"
+#include "engine/simulation.hpp"
 #include "io/grain_file.hpp"
 #include "io/json_report.hpp"
 

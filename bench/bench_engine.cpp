@@ -58,24 +58,24 @@ const Particles& collision_state(int n) {
   return cache.emplace(n, sim.particles()).first->second;
 }
 
-ModelSettings jkr_dt_settings() {
+ModelSettings jkr_springs_settings() {
   ModelSettings s;
-  s.contact = kJkrDtLaw;
+  s.contact = kJkrSpringsLaw;
   return s;
 }
 
 // The same collision under the jkr-dt law: clusters bonded at its resting
 // overlap, advanced 4000 steps, then the simulation itself kept (a grain
 // state alone would drop the contacts' history).
-Simulation& jkr_dt_collision(int n) {
+Simulation& jkr_springs_collision(int n) {
   static std::map<int, Simulation> cache;
   auto it = cache.find(n);
   if (it != cache.end()) return it->second;
   CollisionSpec spec;
   spec.grains = static_cast<std::size_t>(n);
-  const ModelSettings s = jkr_dt_settings();
+  const ModelSettings s = jkr_springs_settings();
   const CollisionSetup setup = set_up_collision(silica(), spec, s);
-  Simulation sim(setup.particles, setup.box, JkrDtModel(silica(), s), {0.2e-6, 1});
+  Simulation sim(setup.particles, setup.box, JkrSpringsModel(silica(), s), {0.2e-6, 1});
   sim.run(4000);
   return cache.emplace(n, std::move(sim)).first->second;
 }
@@ -108,7 +108,7 @@ BENCHMARK(BM_CollisionStep)->Args({2000, 1})->Args({2000, 2})->UseRealTime()->Un
 
 void BM_CollisionStepJkrDt(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
-  Simulation& sim = jkr_dt_collision(n);
+  Simulation& sim = jkr_springs_collision(n);
   for (auto _ : state) sim.run(100);
   report_grain_steps(state, 100, sim);
 }

@@ -12,7 +12,7 @@ archer=$(ls /usr/lib/llvm-*/lib/libarcher.so 2>/dev/null | head -n 1 || true)
 [ -n "$archer" ] && export OMP_TOOL_LIBRARIES="$archer"
 # libomp is not built with TSan: tests/tsan.supp ignores the locks it takes itself.
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tests/tsan.supp"
-build/tsan/dustsim_tests --gtest_filter='Invariance.ThreadCount*:Invariance.Sweep*:CollisionJob.*:Checkpoint.*:JkrDtPair.ManyGrains*:EnergyByMechanism.PartsFaces*'
+build/tsan/dustsim_tests --gtest_filter='Invariance.ThreadCount*:Invariance.Sweep*:CollisionJob.*:Checkpoint.*:JkrSpringsPair.ManyGrains*:EnergyByMechanism.PartsFaces*'
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 build/tsan/dustsim collide --set n=600 --set phi=0.2 --set t_end=5e-8 --set run.stop_when_settled=false --set threads=2 --set output.pictures=false --out "$work/run" --quiet

@@ -1,8 +1,9 @@
-# The library in layers, each a target that links only the layers below it
-# (docs/architecture.md): core < render < contact < state < neighbor < engine
-# < analysis < io < generate < experiments < sweep. A layer compiles against an
-# include root that holds only its own and the lower layers' folders, so an
-# include against that order does not build (the headers are not there).
+# The library in layers, each a target that links only the layers it uses
+# (docs/architecture.md), all below it in the order core < render < contact
+# < state < neighbor < engine < analysis < io < generate < experiments <
+# sweep. A layer compiles against an include root that holds only its own
+# folder and those of the layers it uses (directly or through them), so an
+# include of any other layer does not build (the headers are not there).
 
 set(DUSTSIM_LAYERS core render contact state neighbor engine analysis io generate experiments sweep)
 
@@ -23,7 +24,7 @@ set(io_SOURCES
   io/strict_table.cpp io/config.cpp io/config_keys.cpp io/json_report.cpp io/atomic_file.cpp io/grain_file.cpp
   io/checkpoint.cpp io/snapshot_writers.cpp io/pictures.cpp)
 set(generate_SOURCES
-  generate/cluster_growth.cpp generate/collision_setup.cpp generate/ballistic.cpp generate/particle_cluster.cpp
+  generate/cluster_growth.cpp generate/grown_particles.cpp generate/collision_setup.cpp generate/ballistic.cpp generate/particle_cluster.cpp
   generate/cluster_cluster.cpp generate/compaction.cpp generate/aggregate.cpp generate/grain_radii.cpp)
 set(experiments_SOURCES
   experiments/two_grain.cpp experiments/two_grain_json.cpp experiments/collision_run.cpp
@@ -44,12 +45,42 @@ set(core_LIBS fmt::fmt OpenMP::OpenMP_CXX Threads::Threads)  # OpenMP: the simd 
 set(render_LIBS PNG::PNG)
 set(io_LIBS nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus ZLIB::ZLIB)
 
-set(below "")
+# The layers each layer uses directly (its includes); a layer sees and links
+# these and, through them, theirs: a DAG, not a chain (libpng, render's,
+# reaches only io and the layers above it).
+set(core_DEPS "")
+set(render_DEPS core)
+set(contact_DEPS core)
+set(state_DEPS core)
+set(neighbor_DEPS state)
+set(engine_DEPS contact neighbor)
+set(analysis_DEPS neighbor)
+set(io_DEPS analysis contact engine render)
+set(generate_DEPS io)
+set(experiments_DEPS generate)
+set(sweep_DEPS experiments)
+
 foreach(layer IN LISTS DUSTSIM_LAYERS)
-  # The include root of this layer: links to its folder and those below.
+  # The layers below it that it may use: its DEPS and theirs (each defined above it).
+  set(${layer}_CLOSURE ${${layer}_DEPS})
+  foreach(dep IN LISTS ${layer}_DEPS)
+    if(NOT ${dep}_DEFINED)
+      message(FATAL_ERROR "layer ${layer} uses ${dep}, which is not below it in DUSTSIM_LAYERS")
+    endif()
+    list(APPEND ${layer}_CLOSURE ${${dep}_CLOSURE})
+  endforeach()
+  list(REMOVE_DUPLICATES ${layer}_CLOSURE)
+  set(${layer}_DEFINED TRUE)
+  # The include root of this layer: links to its folder and those it may use, nothing else.
   set(root ${CMAKE_BINARY_DIR}/layers/${layer})
   file(MAKE_DIRECTORY ${root})
-  foreach(visible IN LISTS below ITEMS ${layer})
+  file(GLOB present RELATIVE ${root} ${root}/*)
+  foreach(name IN LISTS present)
+    if(NOT name IN_LIST ${layer}_CLOSURE AND NOT name STREQUAL layer)
+      file(REMOVE ${root}/${name})
+    endif()
+  endforeach()
+  foreach(visible IN LISTS ${layer}_CLOSURE ITEMS ${layer})
     if(NOT EXISTS ${root}/${visible})
       file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${visible} ${root}/${visible} SYMBOLIC)
     endif()
@@ -61,11 +92,9 @@ foreach(layer IN LISTS DUSTSIM_LAYERS)
     target_compile_options(dustsim_${layer} PRIVATE -fsanitize=fuzzer-no-link)
   endif()
   target_link_libraries(dustsim_${layer} PUBLIC ${${layer}_LIBS} PRIVATE dustsim_warnings)
-  if(below)
-    list(GET below -1 previous)
-    target_link_libraries(dustsim_${layer} PUBLIC dustsim_${previous})
-  endif()
-  list(APPEND below ${layer})
+  foreach(dep IN LISTS ${layer}_DEPS)
+    target_link_libraries(dustsim_${layer} PUBLIC dustsim_${dep})
+  endforeach()
 endforeach()
 add_dependencies(dustsim_io dustsim_version)
 

@@ -6,9 +6,9 @@ namespace dustsim {
 
 ContactLaw make_contact_law(const Material& material, const ModelSettings& settings) {
   if (settings.contact == ContactModel::kName) return ContactModel(material, settings);
-  if (settings.contact == JkrDtModel::kName) return JkrDtModel(material, settings);
+  if (settings.contact == JkrSpringsModel::kName) return JkrSpringsModel(material, settings);
   throw InputError("model.contact", settings.contact,
-                   std::string("must be one of \"") + ContactModel::kName + "\", \"" + JkrDtModel::kName + "\"");
+                   std::string("must be one of \"") + ContactModel::kName + "\", \"" + JkrSpringsModel::kName + "\"");
 }
 
 std::string contact_law_name(const ContactLaw& law) {

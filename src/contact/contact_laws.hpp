@@ -12,11 +12,11 @@
 #include "core/material.hpp"
 
 // X(type) for every law, for the explicit instantiations of the engine's pair path.
-#define DUSTSIM_CONTACT_LAWS(X) X(ContactModel) X(JkrDtModel)
+#define DUSTSIM_CONTACT_LAWS(X) X(ContactModel) X(JkrSpringsModel)
 
 namespace dustsim {
 
-using ContactLaw = std::variant<ContactModel, JkrDtModel>;
+using ContactLaw = std::variant<ContactModel, JkrSpringsModel>;
 
 // The law that settings.contact names, built from the material and settings
 // (each law validates its own: InputError naming the key). An unknown name

@@ -9,13 +9,14 @@
 #include "contact/rolling.hpp"
 #include "contact/sliding.hpp"
 #include "contact/twisting.hpp"
+#include "core/sphere.hpp"
 
 namespace dustsim {
 
 using std::numbers::pi;
 
 double hertz_contact_time(const Material& mat, double relative_speed) {
-  const double m = 4.0 / 3.0 * pi * std::pow(mat.grain_radius, 3) * mat.density;
+  const double m = sphere_mass(mat.grain_radius, mat.density);
   const double m_eff = m / 2.0;
   const double r_red = mat.grain_radius / 2.0;
   const double k = normal_hertz::stiffness(mat) * std::sqrt(r_red);
@@ -30,7 +31,7 @@ double sound_speed(const Material& mat, double contacts) {
 DerivedConstants derive(const Material& mat) {
   DerivedConstants d{};
   const double r = mat.grain_radius;
-  d.grain_mass = 4.0 / 3.0 * pi * r * r * r * mat.density;
+  d.grain_mass = sphere_mass(r, mat.density);
   d.moment_of_inertia = 0.4 * d.grain_mass * r * r;
   d.reduced_radius = r / 2.0;
   d.reduced_modulus = mat.reduced_modulus();
@@ -43,7 +44,7 @@ DerivedConstants derive(const Material& mat) {
   const double a_equ = contact_radius(d.equilibrium_overlap, d.reduced_radius);
   d.sliding_force_cap_equ = sliding::cap(a_equ, sliding::cap_per_area(mat));
   d.twisting_torque_cap_equ = twisting::cap(a_equ, twisting::cap_per_volume(mat));
-  d.rolling_energy = 6.0 * pi * pi * mat.rolling_yield_distance * g * d.reduced_radius;
+  d.rolling_energy = rolling::rolling_energy(g, d.reduced_radius, mat.rolling_yield_distance);
   d.yield_strengths = {6e9, 9e9};
   for (int k = 0; k < 2; ++k) {
     const double j = d.yield_strengths[k];

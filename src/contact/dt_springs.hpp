@@ -33,13 +33,13 @@
 // spring energy removed is the energy dissipated by that mechanism. For
 // rolling at the yield limit that is k_r xi_crit per unit path of xi, which
 // makes E_roll = 6 pi^2 gamma R_red xi_crit the energy to roll a quarter turn
-// (relative rotation pi / 2).
+// (relative rotation pi / 2): rolling::rolling_energy.
 #include <cmath>
 #include <numbers>
 
 #include "core/vec3.hpp"
 
-namespace dustsim::dt_springs {
+namespace dustsim::dominik_tielens {
 
 // The springs' constants of one pair.
 struct Params {
@@ -65,11 +65,6 @@ struct Params {
             (2.0 - poisson_ratio) * a0 / (16.0 * pi),
             rolling_critical,
             1.0 / (16.0 * pi)};
-  }
-
-  // E_roll = k_r xi_crit (pi / 2) R_red = 6 pi^2 gamma R_red xi_crit [J]
-  double rolling_energy(double reduced_radius) const {
-    return rolling_stiffness * rolling_critical * 0.5 * std::numbers::pi * reduced_radius;
   }
 };
 
@@ -224,4 +219,4 @@ inline double energy(const State& s, const Params& p, const Vec3& normal, double
   return energies(s, p, normal, radius_i, radius_j, reduced_radius).total();
 }
 
-}  // namespace dustsim::dt_springs
+}  // namespace dustsim::dominik_tielens

@@ -13,7 +13,7 @@ jkr::Scales like_grain_scales(const Material& m) {
   return jkr::Scales::of(0.5 * m.grain_radius, m.reduced_modulus(), m.surface_energy);
 }
 
-JkrDtModel::JkrDtModel(const Material& m, const ModelSettings& s)
+JkrSpringsModel::JkrSpringsModel(const Material& m, const ModelSettings& s)
     : reduced_modulus_(m.reduced_modulus()),
       shear_modulus_(m.shear_modulus()),
       poisson_ratio_(m.poisson_ratio),
@@ -45,20 +45,20 @@ JkrDtModel::JkrDtModel(const Material& m, const ModelSettings& s)
                      "a0 = " + format_value(like.equilibrium_radius) + " m of two grains");
 }
 
-jkr::Scales JkrDtModel::scales_of(double reduced_radius) const {
+jkr::Scales JkrSpringsModel::scales_of(double reduced_radius) const {
   return jkr::Scales::of(reduced_radius, reduced_modulus_, surface_energy_);
 }
 
-dt_springs::Params JkrDtModel::springs_of(const jkr::Scales& s, double reduced_radius) const {
-  return dt_springs::Params::of(shear_modulus_, poisson_ratio_, s.equilibrium_radius, s.pull_off_force,
+dominik_tielens::Params JkrSpringsModel::springs_of(const jkr::Scales& s, double reduced_radius) const {
+  return dominik_tielens::Params::of(shear_modulus_, poisson_ratio_, s.equilibrium_radius, s.pull_off_force,
                                 reduced_radius, rolling_critical_);
 }
 
-jkr::Scales JkrDtModel::scales(double reduced_radius) const {
+jkr::Scales JkrSpringsModel::scales(double reduced_radius) const {
   return reduced_radius == like_reduced_radius_ ? like_scales_ : scales_of(reduced_radius);
 }
 
-dt_springs::Params JkrDtModel::springs(const jkr::Scales& s, double reduced_radius) const {
+dominik_tielens::Params JkrSpringsModel::springs(const jkr::Scales& s, double reduced_radius) const {
   return reduced_radius == like_reduced_radius_ ? like_springs_ : springs_of(s, reduced_radius);
 }
 
@@ -66,7 +66,7 @@ namespace {
 
 // Each spring's fall of stored energy from `before` to `now` [J]: what its
 // yields took out in between.
-Dissipation fall_of(const dt_springs::SpringEnergies& before, const dt_springs::SpringEnergies& now) {
+Dissipation fall_of(const dominik_tielens::SpringEnergies& before, const dominik_tielens::SpringEnergies& now) {
   Dissipation lost;
   lost.sliding = before.sliding - now.sliding;
   lost.rolling = before.rolling - now.rolling;
@@ -76,8 +76,8 @@ Dissipation fall_of(const dt_springs::SpringEnergies& before, const dt_springs::
 
 }  // namespace
 
-ContactForces JkrDtModel::evaluate(const ContactGeometry& g, const PairInertia&, double dt, bool& formed,
-                                   JkrDtContact& c) const {
+ContactForces JkrSpringsModel::evaluate(const ContactGeometry& g, const PairInertia&, double dt, bool& formed,
+                                   JkrSpringsContact& c) const {
   c.damping_force = 0.0;
   c.lost = {};
   const jkr::Scales s = scales(g.reduced_radius);
@@ -87,11 +87,11 @@ ContactForces JkrDtModel::evaluate(const ContactGeometry& g, const PairInertia&,
     // motion loses -U (U < 0 there). At a set-up's evaluation (dt = 0) the
     // contact is part of the initial state: nothing is lost.
     formed = true;
-    c.springs = dt_springs::State::formed(g.normal);
+    c.springs = dominik_tielens::State::formed(g.normal);
     c.stored = {};  // the springs start unstretched
     if (dt > 0.0) c.lost.forming -= jkr::energy(jkr::contact_radius(g.overlap, s), s);
   } else {
-    dt_springs::advance(c.springs, g.spin_i, g.spin_j, g.normal, dt);
+    dominik_tielens::advance(c.springs, g.spin_i, g.spin_j, g.normal, dt);
     if (!jkr::holds(g.overlap, s)) {
       // Pulled past -delta_c: the contact breaks with what it still holds.
       c.lost += break_up(g, c);
@@ -103,14 +103,14 @@ ContactForces JkrDtModel::evaluate(const ContactGeometry& g, const PairInertia&,
   c.damping_force = normal_hertz::damping_force(a, g.overlap_rate, damping_);
   ContactForces out{(jkr::force(a, s) + c.damping_force) * g.normal, {}, {}};
   if (springs_on_) {
-    const dt_springs::Params sp = springs(s, g.reduced_radius);
-    dt_springs::yield(c.springs, sp, g.normal, g.radius_i, g.radius_j, g.reduced_radius);
-    const dt_springs::SpringEnergies now =
-        dt_springs::energies(c.springs, sp, g.normal, g.radius_i, g.radius_j, g.reduced_radius);
+    const dominik_tielens::Params sp = springs(s, g.reduced_radius);
+    dominik_tielens::yield(c.springs, sp, g.normal, g.radius_i, g.radius_j, g.reduced_radius);
+    const dominik_tielens::SpringEnergies now =
+        dominik_tielens::energies(c.springs, sp, g.normal, g.radius_i, g.radius_j, g.reduced_radius);
     c.lost += fall_of(c.stored, now);
     c.stored = now;
-    const dt_springs::Loads l =
-        dt_springs::loads(c.springs, sp, g.normal, g.distance, g.radius_i, g.radius_j, g.reduced_radius);
+    const dominik_tielens::Loads l =
+        dominik_tielens::loads(c.springs, sp, g.normal, g.distance, g.radius_i, g.radius_j, g.reduced_radius);
     out.force_i += l.force_i;
     out.torque_i = l.torque_i;
     out.torque_j = l.torque_j;
@@ -118,14 +118,14 @@ ContactForces JkrDtModel::evaluate(const ContactGeometry& g, const PairInertia&,
   return out;
 }
 
-Dissipation JkrDtModel::work_lost(const ContactGeometry& g, const JkrDtContact& c, double dt) const {
+Dissipation JkrSpringsModel::work_lost(const ContactGeometry& g, const JkrSpringsContact& c, double dt) const {
   Dissipation lost;
   // The damping force f n on i does work f n . (v_i - v_j) = -f d(delta)/dt.
   lost.damping = c.damping_force * g.overlap_rate * dt;
   if (springs_on_) {
-    const dt_springs::Params sp = springs(scales(g.reduced_radius), g.reduced_radius);
-    const dt_springs::SpringLoads l =
-        dt_springs::loads_by_spring(c.springs, sp, g.normal, g.distance, g.radius_i, g.radius_j, g.reduced_radius);
+    const dominik_tielens::Params sp = springs(scales(g.reduced_radius), g.reduced_radius);
+    const dominik_tielens::SpringLoads l =
+        dominik_tielens::loads_by_spring(c.springs, sp, g.normal, g.distance, g.radius_i, g.radius_j, g.reduced_radius);
     lost.sliding = -l.sliding.power(g.relative_velocity, g.spin_i, g.spin_j) * dt;
     lost.rolling = -l.rolling.power(g.relative_velocity, g.spin_i, g.spin_j) * dt;
     lost.twisting = -l.twisting.power(g.relative_velocity, g.spin_i, g.spin_j) * dt;
@@ -133,33 +133,33 @@ Dissipation JkrDtModel::work_lost(const ContactGeometry& g, const JkrDtContact& 
   return lost;
 }
 
-dt_springs::SpringEnergies JkrDtModel::spring_energies(const ContactGeometry& g, const JkrDtContact& c) const {
+dominik_tielens::SpringEnergies JkrSpringsModel::spring_energies(const ContactGeometry& g, const JkrSpringsContact& c) const {
   if (!springs_on_) return {};
-  return dt_springs::energies(c.springs, springs(scales(g.reduced_radius), g.reduced_radius), g.normal, g.radius_i,
+  return dominik_tielens::energies(c.springs, springs(scales(g.reduced_radius), g.reduced_radius), g.normal, g.radius_i,
                               g.radius_j, g.reduced_radius);
 }
 
-JkrDtContact JkrDtModel::restored(const ContactGeometry& g, const JkrDtContact& c) const {
-  JkrDtContact out = c;
+JkrSpringsContact JkrSpringsModel::restored(const ContactGeometry& g, const JkrSpringsContact& c) const {
+  JkrSpringsContact out = c;
   out.stored = spring_energies(g, c);
   return out;
 }
 
-Dissipation JkrDtModel::break_up(const ContactGeometry& g, const JkrDtContact& c) const {
+Dissipation JkrSpringsModel::break_up(const ContactGeometry& g, const JkrSpringsContact& c) const {
   const jkr::Scales s = scales(g.reduced_radius);
-  const dt_springs::SpringEnergies now = spring_energies(g, c);
+  const dominik_tielens::SpringEnergies now = spring_energies(g, c);
   Dissipation lost = fall_of(c.stored, now);
   lost.breaking = jkr::energy(jkr::breaking_radius(s), s) + now.total();
   return lost;
 }
 
-double JkrDtModel::contact_energy(const ContactGeometry& g, const JkrDtContact& c) const {
+double JkrSpringsModel::contact_energy(const ContactGeometry& g, const JkrSpringsContact& c) const {
   const jkr::Scales s = scales(g.reduced_radius);
   return jkr::energy(jkr::contact_radius(g.overlap, s), s) + spring_energies(g, c).total();
 }
 
 double resting_overlap(const Material& m, const ModelSettings& s) {
-  return s.contact == kJkrDtLaw ? like_grain_scales(m).equilibrium_overlap() : derive(m).equilibrium_overlap;
+  return s.contact == kJkrSpringsLaw ? like_grain_scales(m).equilibrium_overlap() : derive(m).equilibrium_overlap;
 }
 
 double jkr_contact_time(const Material& m) {

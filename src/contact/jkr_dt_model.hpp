@@ -25,12 +25,12 @@
 namespace dustsim {
 
 // A formed contact's history, and its springs' energies at its last
-// evaluation (after their yield; not a checkpoint's: JkrDtModel::restored
+// evaluation (after their yield; not a checkpoint's: JkrSpringsModel::restored
 // computes them from the state). The law's PairState: the engine keeps one
 // per listed pair (engine/pair_history.hpp).
-struct JkrDtContact {
-  dt_springs::State springs;
-  dt_springs::SpringEnergies stored;
+struct JkrSpringsContact {
+  dominik_tielens::State springs;
+  dominik_tielens::SpringEnergies stored;
   // The last evaluation's, for the step's booking (not kept by checkpoints):
   // the damping force along n [N] and the energy the evaluation lost.
   double damping_force = 0.0;
@@ -38,30 +38,30 @@ struct JkrDtContact {
 
   // The same contact with i and j exchanged: the pointers swap; the twist
   // angle, integral of (w_i - w_j) . n with n from j to i, keeps its sign.
-  JkrDtContact swapped() const {
-    JkrDtContact out = *this;
+  JkrSpringsContact swapped() const {
+    JkrSpringsContact out = *this;
     out.springs.pointer_i = springs.pointer_j;
     out.springs.pointer_j = springs.pointer_i;
     return out;
   }
 };
 
-class JkrDtModel {
+class JkrSpringsModel {
  public:
   // Throws InputError naming the key for settings the law cannot run with
   // (model.adhesion off, a surface energy of 0, a critical rolling
   // displacement beyond the contact radius of like grains, a time step above
   // a twentieth of the JKR contact time unless model.allow_large_time_step).
-  JkrDtModel(const Material& material, const ModelSettings& settings);
+  JkrSpringsModel(const Material& material, const ModelSettings& settings);
 
   // The pair's JKR scales and spring constants for reduced radius R_red [m]
   // (those of like grains of the material computed once: the same values).
   jkr::Scales scales(double reduced_radius) const;
-  dt_springs::Params springs(const jkr::Scales& s, double reduced_radius) const;
+  dominik_tielens::Params springs(const jkr::Scales& s, double reduced_radius) const;
 
   // What the engine asks of a law (contact/contact_law.hpp).
-  static constexpr const char* kName = kJkrDtLaw;
-  using PairState = JkrDtContact;
+  static constexpr const char* kName = kJkrSpringsLaw;
+  using PairState = JkrSpringsContact;
   static constexpr bool kAlwaysBooksLosses = true;
   // A formed contact holds to delta = -delta_c [m].
   double holding_range(double reduced_radius) const { return scales(reduced_radius).critical_separation; }
@@ -76,7 +76,7 @@ class JkrDtModel {
   // the last evaluation; contact.damping_force: the damping force along n
   // [N], for work_lost. `pair` is not read (the law has no regularisation).
   ContactForces evaluate(const ContactGeometry& g, const PairInertia& pair, double dt, bool& formed,
-                         JkrDtContact& contact) const;
+                         JkrSpringsContact& contact) const;
 
   // The rest of a step's losses of a formed contact: minus the work over dt of
   // the damping force and of each spring's loads (from its state after
@@ -86,23 +86,23 @@ class JkrDtModel {
   // change the kinetic energy by exactly F . v(t + dt) dt in all; the booked
   // sum differs from the kinetic energy's change by the half kicks at a
   // run's two ends, bounded (about F v dt / 2 a contact).
-  Dissipation work_lost(const ContactGeometry& full_step, const JkrDtContact& contact, double dt) const;
+  Dissipation work_lost(const ContactGeometry& full_step, const JkrSpringsContact& contact, double dt) const;
 
   // The losses of a contact that breaks at geometry g: JKR's U at the break
   // (0.0889 F_c delta_c) and its springs' energy now, as breaking, and each
   // spring's fall of energy since its last evaluation [J].
-  Dissipation break_up(const ContactGeometry& g, const JkrDtContact& contact) const;
+  Dissipation break_up(const ContactGeometry& g, const JkrSpringsContact& contact) const;
 
   // A contact read back from a checkpoint (its springs' state only) at
   // geometry g: its springs' energies computed from that state.
-  JkrDtContact restored(const ContactGeometry& g, const JkrDtContact& contact) const;
+  JkrSpringsContact restored(const ContactGeometry& g, const JkrSpringsContact& contact) const;
 
   // The elastic and surface energy of a formed contact (JKR U plus the
   // springs') [J], relative to separated grains.
-  double contact_energy(const ContactGeometry& g, const JkrDtContact& contact) const;
+  double contact_energy(const ContactGeometry& g, const JkrSpringsContact& contact) const;
 
   // The springs' energies of a formed contact at geometry g [J].
-  dt_springs::SpringEnergies spring_energies(const ContactGeometry& g, const JkrDtContact& contact) const;
+  dominik_tielens::SpringEnergies spring_energies(const ContactGeometry& g, const JkrSpringsContact& contact) const;
 
   double time_step() const { return time_step_; }
   double reduced_modulus() const { return reduced_modulus_; }
@@ -111,7 +111,7 @@ class JkrDtModel {
  private:
   // The scales and springs of a pair of reduced radius R_red, computed.
   jkr::Scales scales_of(double reduced_radius) const;
-  dt_springs::Params springs_of(const jkr::Scales& s, double reduced_radius) const;
+  dominik_tielens::Params springs_of(const jkr::Scales& s, double reduced_radius) const;
 
   double reduced_modulus_;     // E* [Pa]
   double shear_modulus_;       // G [Pa]
@@ -125,7 +125,7 @@ class JkrDtModel {
   // and springs (the cube root of a0 once, not per contact and step).
   double like_reduced_radius_;
   jkr::Scales like_scales_;
-  dt_springs::Params like_springs_;
+  dominik_tielens::Params like_springs_;
 };
 
 // The JKR equilibrium scales of two like grains of the material (R_red = R_g / 2).

@@ -55,7 +55,7 @@ inline constexpr double kSilicaTimeStep = 50e-12;
 // Dominik & Tielens / Wada et al. springs and contact history
 // (jkr_dt_model.hpp).
 inline constexpr const char* kRingl2012Law = "ringl2012";
-inline constexpr const char* kJkrDtLaw = "jkr-dt";
+inline constexpr const char* kJkrSpringsLaw = "jkr-dt";
 
 // Numerical parameters of the contact model that are not material properties.
 struct ModelSettings {

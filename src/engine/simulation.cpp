@@ -72,7 +72,7 @@ void Simulation::restore_history(const std::vector<HistoryEntry>& entries) {
   std::visit(
       [&](auto& run) {
         using Law = std::decay_t<decltype(run.law)>;
-        if constexpr (std::is_same_v<typename Law::PairState, JkrDtContact>) {
+        if constexpr (std::is_same_v<typename Law::PairState, JkrSpringsContact>) {
           if (!run.history.place(entries).empty())
             throw std::invalid_argument("a formed contact of the checkpoint is not among the listed pairs");
           // Each contact's spring energies from its state at the checkpoint's positions.
@@ -350,7 +350,7 @@ std::vector<HistoryEntry> Simulation::history_entries() const {
   return std::visit(
       [](const auto& run) -> std::vector<HistoryEntry> {
         using Law = std::decay_t<decltype(run.law)>;
-        if constexpr (std::is_same_v<typename Law::PairState, JkrDtContact>) return run.history.entries();
+        if constexpr (std::is_same_v<typename Law::PairState, JkrSpringsContact>) return run.history.entries();
         else return {};
       },
       run_);

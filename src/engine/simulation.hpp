@@ -36,14 +36,14 @@ struct Energies {
 
 
 // A formed contact of the jkr-dt law as a checkpoint keeps it (its ids, its springs).
-using HistoryEntry = PairEntry<JkrDtContact>;
+using HistoryEntry = PairEntry<JkrSpringsContact>;
 
 class Simulation {
  public:
   // A run of `particles` in `box` under `law`, integrated with the law's time
   // step (model.time_step). Throws InputError (engine.skin) unless the skin
   // exceeds how far beyond touching the law holds a contact of the largest
-  // grains (JkrDtModel: the JKR critical separation).
+  // grains (JkrSpringsModel: the JKR critical separation).
   Simulation(Particles particles, Box box, ContactLaw law, SimulationSettings settings);
 
   // A run continued from a checkpoint: the particles carry the forces and
@@ -98,7 +98,7 @@ class Simulation {
   // formed contacts of a law with per-pair state (which may hold apart).
   std::size_t contact_count() const { return contacts_; }
   // The formed contacts by grain id, as a checkpoint keeps them (a law with
-  // per-pair state of type JkrDtContact; empty otherwise).
+  // per-pair state of type JkrSpringsContact; empty otherwise).
   std::vector<HistoryEntry> history_entries() const;
   // The state of the formed contact of the grains with ids a and b under a
   // law whose PairState is State, or null.

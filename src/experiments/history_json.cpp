@@ -25,7 +25,7 @@ Dissipation dissipation_from_json(const nlohmann::json& j) {
 nlohmann::json history_to_json(const std::vector<HistoryEntry>& entries) {
   nlohmann::json out = nlohmann::json::array();
   for (const HistoryEntry& e : entries) {
-    const dt_springs::State& s = e.contact.springs;
+    const dominik_tielens::State& s = e.contact.springs;
     out.push_back({e.id_lo, e.id_hi, s.pointer_i.x, s.pointer_i.y, s.pointer_i.z, s.pointer_j.x, s.pointer_j.y,
                    s.pointer_j.z, s.twist});
   }
@@ -46,7 +46,7 @@ std::vector<HistoryEntry> history_from_json(const nlohmann::json& j) {
       v[k] = row[2 + k].get<double>();
     }
     out.push_back({row[0].get<std::uint32_t>(), row[1].get<std::uint32_t>(),
-                   JkrDtContact{dt_springs::State{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}, v[6]}, {}}});  // energies: restore()
+                   JkrSpringsContact{dominik_tielens::State{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}, v[6]}, {}}});  // energies: restore()
   }
   return out;
 }

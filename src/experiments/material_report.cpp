@@ -7,7 +7,7 @@
 namespace dustsim {
 
 MeasuredLaw measure_law(const Config& c) {
-  const bool jkr = c.model.contact == kJkrDtLaw;
+  const bool jkr = c.model.contact == kJkrSpringsLaw;
   ModelSettings pair_law = c.model;
   if (!jkr) pair_law.adhesion = false;
   return {run_pair_collision(c.material, pair_law, PairCollisionSpec{}).restitution, jkr,
@@ -23,7 +23,7 @@ nlohmann::json material_report(const Config& c) {
   const MeasuredLaw law = measure_law(c);
   j["restitution_1ms"] = law.restitution_1ms;
   j["restitution_1ms_with_adhesion"] = law.with_adhesion;
-  if (c.model.contact == kJkrDtLaw) j["jkr"] = jkr_constants_json(c.material, c.model);
+  if (c.model.contact == kJkrSpringsLaw) j["jkr"] = jkr_constants_json(c.material, c.model);
   j["v_frag_relative"] = law.vfrag.relative;
   j["v_frag_per_grain"] = law.vfrag.per_grain;
   j["e_break"] = law.vfrag.break_energy;

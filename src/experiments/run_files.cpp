@@ -11,6 +11,7 @@
 #include <unordered_set>
 
 #include "core/error.hpp"
+#include "core/sphere.hpp"
 #include "engine/spatial_order.hpp"
 #include "io/checkpoint.hpp"
 #include "io/grain_file.hpp"
@@ -43,10 +44,10 @@ nlohmann::json state_file_metadata(const Simulation& sim, const Material& mat) {
 ContactList state_contacts(const GrainFile& file, const Box& box, const std::string& path) {
   const nlohmann::json& meta = file.metadata;
   const nlohmann::json law = meta.value("contact_law", nlohmann::json(kRingl2012Law));
-  if (law != kRingl2012Law && law != kJkrDtLaw)
+  if (law != kRingl2012Law && law != kJkrSpringsLaw)
     throw InputError(path, "contact_law " + law.dump(), "must be \"ringl2012\" or \"jkr-dt\"");
   if (!meta.contains("contacts")) {
-    if (law == kJkrDtLaw)
+    if (law == kJkrSpringsLaw)
       throw InputError(path, "contact_law \"jkr-dt\"",
                        "a jkr-dt state needs its formed contacts (\"contacts\", written with initial.grains and "
                        "final.grains): the overlaps alone do not tell them");
@@ -132,7 +133,7 @@ EscapedGrains::EscapedGrains(const std::string& path, bool resume, const Particl
 }
 
 void EscapedGrains::add(const Particles& p, std::size_t i) {
-  const double density = p.mass[i] / (4.0 / 3.0 * std::numbers::pi * std::pow(p.radius[i], 3));
+  const double density = p.mass[i] / sphere_mass(p.radius[i], 1.0);
   grains_.add(p.position[i], p.velocity[i], p.radius[i], density, p.origin[i], p.spin[i]);
   grains_.id.back() = p.id[i];
 }

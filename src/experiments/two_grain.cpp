@@ -32,7 +32,7 @@ Simulation make_pair(const Material& mat, const ModelSettings& settings, const V
 // The overlap at which a touching pair lets go: 0 under the ringl2012 law,
 // -delta_c under jkr-dt (its contacts hold until pulled that far) [m].
 double release_overlap(const Material& mat, const ModelSettings& settings) {
-  return settings.contact == kJkrDtLaw ? -like_grain_scales(mat).critical_separation : 0.0;
+  return settings.contact == kJkrSpringsLaw ? -like_grain_scales(mat).critical_separation : 0.0;
 }
 
 // Whether the pair has not let go after the last step: its overlap not

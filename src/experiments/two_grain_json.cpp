@@ -1,6 +1,8 @@
 #include "experiments/two_grain_json.hpp"
 #include "experiments/history_json.hpp"
 
+#include "contact/rolling.hpp"
+
 namespace dustsim {
 
 nlohmann::json to_json(const PairCollisionResult& r) {
@@ -21,17 +23,17 @@ nlohmann::json to_json(const PairCollisionResult& r) {
 }
 
 nlohmann::json jkr_constants_json(const Material& m, const ModelSettings& settings) {
-  const JkrDtModel law(m, settings);
+  const JkrSpringsModel law(m, settings);
   const double r = 0.5 * m.grain_radius;
   const jkr::Scales s = law.scales(r);
-  const dt_springs::Params k = law.springs(s, r);
+  const dominik_tielens::Params k = law.springs(s, r);
   return {{"equilibrium_contact_radius", s.equilibrium_radius},
           {"pull_off_force", s.pull_off_force},
           {"critical_separation", s.critical_separation},
           {"equilibrium_overlap", s.equilibrium_overlap()},
           {"breaking_energy", jkr::energy(jkr::breaking_radius(s), s) - jkr::energy(s.equilibrium_radius, s)},
           {"sticking_speed_undamped", jkr_sticking_speed(m)},
-          {"rolling_energy", k.rolling_energy(r)},
+          {"rolling_energy", rolling::rolling_energy(m.surface_energy, r, k.rolling_critical)},
           {"sliding_stiffness", k.sliding_stiffness},
           {"rolling_stiffness", k.rolling_stiffness},
           {"twisting_stiffness", k.twisting_stiffness},

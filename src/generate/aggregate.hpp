@@ -8,7 +8,8 @@
 #include "analysis/aggregate_shape.hpp"
 #include "core/material.hpp"
 #include "core/cluster_kind.hpp"
-#include "generate/collision_setup.hpp"
+#include "core/collision_spec.hpp"
+#include "generate/grown_particles.hpp"
 
 namespace dustsim {
 

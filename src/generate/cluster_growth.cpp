@@ -134,47 +134,35 @@ void centre_on_mass(GrownCluster& c, const std::vector<double>& radii) {
   c.origin = -1.0 * com;
 }
 
-}  // namespace
-
-GrownCluster grow_cluster(const GrowthSpec& spec) {
-  check(spec);
-  const double r = spec.grain_radius;
-  const double bond = spec.contact_distance;
-  const bool like = spec.radii.empty();
-  const double like_overlap = 2.0 * r - bond;
-  // Grain k's radius, and the bond distance of grains k and j.
-  const auto radius = [&](std::size_t k) { return like ? r : spec.radii[k]; };
-  const auto bond_of = [&](std::size_t k, std::size_t j) {
-    return like ? bond : equilibrium_bond(spec.radii[k], spec.radii[j], r, like_overlap);
-  };
+// What the growth derives from its spec once: the grains' radii and bond
+// distances, the sphere they must stay in, and the test whether a grain fits.
+struct GrowthRules {
+  const GrowthSpec& spec;
+  double r, bond;
+  bool like;
+  double like_overlap;
   // Centres closer than the bond distance overlap more deeply than delta_equ
   // (a relative 1e-9 slack absorbs round-off in placing at exactly `bond`).
-  const double min_dist2 = bond * bond * (1.0 - 1e-9);
-  const double probe = kFillingProbeRadii * r;
-  const double probe2 = probe * probe;
+  double min_dist2;
+  double probe, probe2;
   // A centre lies at most R - R_g from the origin: the whole grain inside R.
-  const double reach = spec.cluster_radius - r;
-  const double reach2 = reach * reach;
-  // Grains of several radii: grain k's share of the cap, (R_k / R_g)^3.
-  const auto volume = [&](std::size_t k) { return like ? 1.0 : std::pow(spec.radii[k] / r, 3); };
-  const auto spreading_grains = static_cast<std::size_t>(std::llround(spec.spread_fraction * static_cast<double>(spec.grains)));
-  const long max_shells = static_cast<long>(std::ceil(2.0 * spec.cluster_radius / probe)) + 2;
-  // Spreading draws fresh points; this many failures in a row mean the sphere is full.
-  const std::uint64_t max_spread_failures = 100000;
+  double reach, reach2;
 
-  Random rng(spec.seed);
-  GrownCluster out;
-  std::vector<Vec3>& pos = out.positions;
-  pos.reserve(spec.grains);
-  pos.push_back({0, 0, 0});
-  GrowthGrid grid(probe);
-  grid.insert(pos[0], 0);
-  std::vector<std::uint32_t> sites{0};  // grains new neighbours may attach to (densifying)
-  std::vector<int> failures{0};
-  std::uint64_t spread_failures = 0;
+  explicit GrowthRules(const GrowthSpec& s)
+      : spec(s), r(s.grain_radius), bond(s.contact_distance), like(s.radii.empty()), like_overlap(2.0 * r - bond),
+        min_dist2(bond * bond * (1.0 - 1e-9)), probe(kFillingProbeRadii * r), probe2(probe * probe),
+        reach(s.cluster_radius - r), reach2(reach * reach) {}
+
+  // Grain k's radius, and the bond distance of grains k and j.
+  double radius(std::size_t k) const { return like ? r : spec.radii[k]; }
+  double bond_of(std::size_t k, std::size_t j) const {
+    return like ? bond : equilibrium_bond(spec.radii[k], spec.radii[j], r, like_overlap);
+  }
+  // Grains of several radii: grain k's share of the cap, (R_k / R_g)^3.
+  double volume(std::size_t k) const { return like ? 1.0 : std::pow(spec.radii[k] / r, 3); }
 
   // Whether grain k may go at `candidate`: inside the sphere, no deep overlap, cap held.
-  const auto fits = [&](const Vec3& candidate, std::size_t k) {
+  bool fits(const Vec3& candidate, std::size_t k, const GrowthGrid& grid, const std::vector<Vec3>& pos) const {
     if (like) {
       if (norm2(candidate) > reach2) return false;
     } else if (norm(candidate) + radius(k) > spec.cluster_radius) {
@@ -190,24 +178,46 @@ GrownCluster grow_cluster(const GrowthSpec& spec) {
       else if (d2 < probe2) count += volume(j);
     });
     return ok && count <= spec.max_probe_count;
-  };
+  }
+};
+
+}  // namespace
+
+GrownCluster grow_cluster(const GrowthSpec& spec) {
+  check(spec);
+  const GrowthRules rules(spec);
+  const auto spreading_grains = static_cast<std::size_t>(std::llround(spec.spread_fraction * static_cast<double>(spec.grains)));
+  const long max_shells = static_cast<long>(std::ceil(2.0 * spec.cluster_radius / rules.probe)) + 2;
+  // Spreading draws fresh points; this many failures in a row mean the sphere is full.
+  const std::uint64_t max_spread_failures = 100000;
+
+  Random rng(spec.seed);
+  GrownCluster out;
+  std::vector<Vec3>& pos = out.positions;
+  pos.reserve(spec.grains);
+  pos.push_back({0, 0, 0});
+  GrowthGrid grid(rules.probe);
+  grid.insert(pos[0], 0);
+  std::vector<std::uint32_t> sites{0};  // grains new neighbours may attach to (densifying)
+  std::vector<int> failures{0};
+  std::uint64_t spread_failures = 0;
 
   while (pos.size() < spec.grains) {
     const bool spreading = pos.size() < spreading_grains;
     std::size_t s = 0;  // index into sites (densifying)
     std::uint32_t partner;
     if (spreading) {
-      partner = static_cast<std::uint32_t>(grid.nearest(uniform_in_ball(rng, reach), pos, max_shells));
+      partner = static_cast<std::uint32_t>(grid.nearest(uniform_in_ball(rng, rules.reach), pos, max_shells));
     } else {
       if (sites.empty()) stopped(spec, pos.size());
       s = rng.below(sites.size());
       partner = sites[s];
     }
     const std::size_t k = pos.size();
-    const Vec3 candidate = pos[partner] + bond_of(k, partner) * rng.unit_vector();
+    const Vec3 candidate = pos[partner] + rules.bond_of(k, partner) * rng.unit_vector();
     ++out.attempts;
 
-    if (!fits(candidate, k)) {
+    if (!rules.fits(candidate, k, grid, pos)) {
       if (spreading) {
         if (++spread_failures >= max_spread_failures) stopped(spec, pos.size());
       } else if (++failures[s] >= spec.retire_after_failures) {

@@ -117,7 +117,7 @@ std::string time_step_help() {
 
 // [model]: the contact law's numerical settings.
 void add_model_keys(std::vector<ConfigKey>& t) {
-  t.push_back(text("model.contact", "", one_of({kRingl2012Law, kJkrDtLaw}),
+  t.push_back(text("model.contact", "", one_of({kRingl2012Law, kJkrSpringsLaw}),
                    "contact law: \"ringl2012\", the reference study's; \"jkr-dt\", JKR adhesion with Dominik & "
                    "Tielens / Wada et al. sliding, rolling and twisting springs (docs/model.md, \"The jkr-dt law\"; "
                    "not yet for compact clusters or dustsim run)",

@@ -7,7 +7,6 @@
 #include "analysis/outcome.hpp"
 #include "analysis/radial_profile.hpp"
 #include "core/material.hpp"
-#include "engine/simulation.hpp"
 
 namespace dustsim {
 

@@ -135,10 +135,10 @@ Rgb shade(Rgb base, double nx, double ny, double nz) {
   return {channel(base.r), channel(base.g), channel(base.b)};
 }
 
-}  // namespace
 
-Image render_spheres(const std::vector<Vec3>& centres, const std::vector<double>& radii,
-                     const std::vector<Rgb>& colours, const RenderOptions& options) {
+// The inputs' sizes and the options (std::invalid_argument).
+void check_inputs(const std::vector<Vec3>& centres, const std::vector<double>& radii,
+                  const std::vector<Rgb>& colours, const RenderOptions& options) {
   if (centres.size() != radii.size() || centres.size() != colours.size()) {
     throw std::invalid_argument(fmt::format("render_spheres: {} centres, {} radii and {} colours: sizes must be equal",
                                             centres.size(), radii.size(), colours.size()));
@@ -151,6 +151,13 @@ Image render_spheres(const std::vector<Vec3>& centres, const std::vector<double>
     throw std::invalid_argument(fmt::format("render_spheres: fit_to has {} flags for {} spheres", options.fit_to.size(),
                                             centres.size()));
   }
+}
+
+}  // namespace
+
+Image render_spheres(const std::vector<Vec3>& centres, const std::vector<double>& radii,
+                     const std::vector<Rgb>& colours, const RenderOptions& options) {
+  check_inputs(centres, radii, colours, options);
   const Camera cam = make_camera(options);
 
   // Project the kept spheres onto the camera axes and find their screen bounding box.

@@ -1,12 +1,12 @@
 #include "state/particles.hpp"
 
-#include <numbers>
+#include "core/sphere.hpp"
 
 namespace dustsim {
 
 std::size_t Particles::add(const Vec3& pos, const Vec3& vel, double grain_radius, double density,
                            std::uint8_t origin_cluster, const Vec3& w) {
-  const double m = 4.0 / 3.0 * std::numbers::pi * grain_radius * grain_radius * grain_radius * density;
+  const double m = sphere_mass(grain_radius, density);
   const std::size_t index = size();
   position.push_back(pos);
   velocity.push_back(vel);

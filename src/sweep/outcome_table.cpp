@@ -8,6 +8,7 @@
 
 #include "analysis/outcome.hpp"
 #include "core/error.hpp"
+#include "core/sphere.hpp"
 #include "io/config_keys.hpp"
 
 namespace dustsim {
@@ -93,7 +94,7 @@ std::optional<Remnant> remnant_of(const nlohmann::json& r, const Partners& partn
 // m_0 = (4/3) pi r^3 rho of the run's material [kg].
 double grain_mass_of(const nlohmann::json& material) {
   const double r = material.at("grain_radius").get<double>(), rho = material.at("density").get<double>();
-  return 4.0 / 3.0 * std::numbers::pi * r * r * r * rho;
+  return sphere_mass(r, rho);
 }
 
 // The partners' kinds: "bpca", or "bpca/random" for cluster a's and b's when

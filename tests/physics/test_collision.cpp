@@ -400,11 +400,11 @@ TEST(CollisionJob, EscapedEnergyIsNotDissipated) {
 // state_contacts) finds the run's own fragments and contact count from it,
 // where the overlaps alone miss the stretched contacts. A jkr-dt state
 // without its contacts is refused, naming the file.
-TEST(CollisionJob, JkrDtStatesCarryTheirContacts) {
+TEST(CollisionJob, JkrSpringsStatesCarryTheirContacts) {
   Config c;
   c.collision = small(10.0, 80);
   c.collision.duration = 1e-6;
-  c.model.contact = kJkrDtLaw;
+  c.model.contact = kJkrSpringsLaw;
   c.model.time_step = 5e-11;
   c.run.stop_when_settled = false;
   c.output.pictures = false;
@@ -413,7 +413,7 @@ TEST(CollisionJob, JkrDtStatesCarryTheirContacts) {
   const nlohmann::json r = run_collision_job(c, {dir.path(), false, {}});
   const std::string path = dir.path() + "/final.grains";
   GrainFile f = read_grain_file(path);
-  EXPECT_EQ(f.metadata.at("contact_law"), kJkrDtLaw);
+  EXPECT_EQ(f.metadata.at("contact_law"), kJkrSpringsLaw);
   const Box box = state_box(f, path);
   const ContactList contacts = state_contacts(f, box, path);
   EXPECT_EQ(contacts.size(), r.at("contacts").get<std::size_t>());

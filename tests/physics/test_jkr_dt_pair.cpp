@@ -25,7 +25,7 @@ const Vec3 kCentre{kBox / 2, kBox / 2, kBox / 2};
 
 ModelSettings jkr_settings(bool damping = true, bool friction = true) {
   ModelSettings s;
-  s.contact = kJkrDtLaw;
+  s.contact = kJkrSpringsLaw;
   s.damping = damping;
   s.friction = friction;
   return s;
@@ -43,7 +43,7 @@ Simulation pair_run(double distance, const Vec3& v0, const Vec3& v1, const Model
   ss.skin = skin_fraction * m.grain_radius;
   ss.threads = threads;
   ss.sort_grains = false;
-  return Simulation(std::move(p), Box{kBox}, JkrDtModel(m, s), ss);
+  return Simulation(std::move(p), Box{kBox}, JkrSpringsModel(m, s), ss);
 }
 
 double overlap_of(const Simulation& sim) {
@@ -60,7 +60,7 @@ const double kMass = derive(kSilica).grain_mass;
 // where the JKR force vanishes, delta_0 = a0^2 / (3 R_red) (a = a0): the
 // measured overlap to 1e-6 of it after 4 us (the damped oscillation's
 // amplitude has fallen by far more than that).
-TEST(JkrDtPair, ComesToRestAtTheJkrEquilibrium) {
+TEST(JkrSpringsPair, ComesToRestAtTheJkrEquilibrium) {
   Simulation sim = pair_run(2.0 * kR + 1e-9, {0.025, 0, 0}, {-0.025, 0, 0}, jkr_settings());
   sim.run(80000);
   ASSERT_EQ(sim.contact_count(), 1u);
@@ -73,7 +73,7 @@ TEST(JkrDtPair, ComesToRestAtTheJkrEquilibrium) {
 // way is the pull-off force -F_c (at a = 4^(-1/3) a0, before the break at
 // -delta_c, where the force is -5/9 F_c); measured from the grains' forces
 // each step, to 1e-4 (the force is flat at its minimum).
-TEST(JkrDtPair, PullingApartPassesThePullOffForceAndBreaksAtTheCriticalSeparation) {
+TEST(JkrSpringsPair, PullingApartPassesThePullOffForceAndBreaksAtTheCriticalSeparation) {
   const double breaking = jkr::energy(jkr::breaking_radius(kScales), kScales) - jkr::energy(kScales.equilibrium_radius, kScales);
   const double v_break = std::sqrt(4.0 * breaking / kMass);
   const double v = 1.02 * v_break;
@@ -98,7 +98,7 @@ TEST(JkrDtPair, PullingApartPassesThePullOffForceAndBreaksAtTheCriticalSeparatio
 // The dimer break-up speed (dustsim vfrag's bisection, damping off) is the
 // closed form (m/4) v^2 = U(break) - U(equilibrium) = 1.5426 F_c delta_c, to
 // 1e-3 (the bisection's 1e-4 and one step's overshoot).
-TEST(JkrDtPair, BreakUpSpeedIsTheBreakingEnergy) {
+TEST(JkrSpringsPair, BreakUpSpeedIsTheBreakingEnergy) {
   const double breaking = jkr::energy(jkr::breaking_radius(kScales), kScales) - jkr::energy(kScales.equilibrium_radius, kScales);
   EXPECT_NEAR(breaking / (kScales.pull_off_force * kScales.critical_separation), 1.5426, 1e-4);
   const FragmentationVelocity v = find_fragmentation_velocity(kSilica, jkr_settings(false), 1e-4);
@@ -112,7 +112,7 @@ TEST(JkrDtPair, BreakUpSpeedIsTheBreakingEnergy) {
 // touching, where U is lower by up to F_c v dt: the booked hysteresis exceeds
 // 0.9355 F_c delta_c by at most that (4.5 % in energy, 2.2 % in speed, at
 // 0.23 m/s and 50 ps).
-TEST(JkrDtPair, UndampedPairsStickBelowTheHysteresisSpeed) {
+TEST(JkrSpringsPair, UndampedPairsStickBelowTheHysteresisSpeed) {
   const double v_stick = jkr_sticking_speed(kSilica);
   EXPECT_NEAR(0.25 * kMass * v_stick * v_stick / (kScales.pull_off_force * kScales.critical_separation), 0.9355, 1e-4);
   PairCollisionSpec spec;
@@ -136,7 +136,7 @@ TEST(JkrDtPair, UndampedPairsStickBelowTheHysteresisSpeed) {
 // and contact energy) plus every mechanism's loss, to 1.5e-3 of it (measured
 // 6.8e-4: the force's jump when a contact forms makes a step's error of about
 // F_c v dt, 4e-4 of it, and the damping's work is booked to first order in dt).
-TEST(JkrDtPair, EnergyBalanceBooksEveryMechanism) {
+TEST(JkrSpringsPair, EnergyBalanceBooksEveryMechanism) {
   ModelSettings s = jkr_settings();
   s.time_step = 5e-12;
   const Material m = kSilica;
@@ -145,7 +145,7 @@ TEST(JkrDtPair, EnergyBalanceBooksEveryMechanism) {
   p.add(kCentre + Vec3{kR * 1.001, 0.4 * kR, 0}, {-0.6, 0, 0}, kR, m.density, 1, {3e5, 0, 0});
   SimulationSettings ss;
   ss.skin = 0.1 * kR;
-  Simulation sim(std::move(p), Box{kBox}, JkrDtModel(m, s), ss);
+  Simulation sim(std::move(p), Box{kBox}, JkrSpringsModel(m, s), ss);
   const double e0 = sim.energies().total();
   sim.run(200000);  // 1 us
   const Energies e = sim.energies();
@@ -161,7 +161,7 @@ TEST(JkrDtPair, EnergyBalanceBooksEveryMechanism) {
 // above delta_c) while stretched to near -delta_c and back keeps its contact
 // at every step, and runs bit for bit as with a skin of 2 R_g that never
 // rebuilds (two grains: the list holds one pair either way).
-TEST(JkrDtPair, HistorySurvivesNeighbourListRebuilds) {
+TEST(JkrSpringsPair, HistorySurvivesNeighbourListRebuilds) {
   const double breaking = jkr::energy(jkr::breaking_radius(kScales), kScales) - jkr::energy(kScales.equilibrium_radius, kScales);
   const double v = 0.98 * std::sqrt(4.0 * breaking / kMass);
   const Vec3 drift{0.0, 1.0, 0.5};
@@ -185,8 +185,8 @@ TEST(JkrDtPair, HistorySurvivesNeighbourListRebuilds) {
     EXPECT_LT(deepest, -0.9 * kScales.critical_separation);  // it came near the break
     EXPECT_EQ(often.particles().position, never.particles().position);
     EXPECT_EQ(often.particles().spin, never.particles().spin);
-    const JkrDtContact* a = often.pair_state<JkrDtContact>(0, 1);
-    const JkrDtContact* b = never.pair_state<JkrDtContact>(0, 1);
+    const JkrSpringsContact* a = often.pair_state<JkrSpringsContact>(0, 1);
+    const JkrSpringsContact* b = never.pair_state<JkrSpringsContact>(0, 1);
     ASSERT_TRUE(a && b);
     EXPECT_EQ(a->springs.pointer_i, b->springs.pointer_i);
     EXPECT_EQ(a->springs.twist, b->springs.twist);
@@ -200,7 +200,7 @@ TEST(JkrDtPair, HistorySurvivesNeighbourListRebuilds) {
 // every rebuild, the run gives the same bits at one and two threads, and its
 // formed contacts are those of the ids (re-sorting changes the indices, not
 // the contacts).
-TEST(JkrDtPair, ManyGrainsGiveTheSameBitsAtOneAndTwoThreads) {
+TEST(JkrSpringsPair, ManyGrainsGiveTheSameBitsAtOneAndTwoThreads) {
   const auto run = [&](int threads) {
     Particles p;
     std::uint64_t state = 12345;
@@ -217,7 +217,7 @@ TEST(JkrDtPair, ManyGrainsGiveTheSameBitsAtOneAndTwoThreads) {
     SimulationSettings ss;
     ss.skin = 0.002 * kR;  // 1.5 nm > delta_c: a rebuild about every 50 steps
     ss.threads = threads;
-    Simulation sim(std::move(p), Box{kBox}, JkrDtModel(kSilica, jkr_settings()), ss);
+    Simulation sim(std::move(p), Box{kBox}, JkrSpringsModel(kSilica, jkr_settings()), ss);
     EXPECT_GE(sim.contact_count(), 6000u);  // 3 x 13 x 13 x 12 = 6084 bonds
     sim.run(400);
     return sim;
@@ -249,7 +249,7 @@ TEST(JkrDtPair, ManyGrainsGiveTheSameBitsAtOneAndTwoThreads) {
 // 1e-9 of it: round-off) and match the drop of the total energy (kinetic
 // plus JKR and spring energy) to 1e-4 (measured -1.4e-5 twisting, -6e-8
 // rolling).
-TEST(JkrDtPair, TwistingAndRollingEachBookTheirOwnLoss) {
+TEST(JkrSpringsPair, TwistingAndRollingEachBookTheirOwnLoss) {
   struct Case {
     const char* name;
     Vec3 spin;
@@ -301,13 +301,13 @@ ClusterBalance jkr_cluster_balance(bool damping, double dt) {
   SimulationSettings ss;
   ss.skin = 0.05 * kR;
   ss.threads = 1;
-  Simulation sim(std::move(setup.particles), setup.box, JkrDtModel(kSilica, law), ss);
+  Simulation sim(std::move(setup.particles), setup.box, JkrSpringsModel(kSilica, law), ss);
   const double e0 = sim.energies().total();
   sim.run(static_cast<std::uint64_t>(std::llround(1e-6 / dt)));
   return {e0 - sim.energies().total(), sim.dissipated().total()};
 }
 
-TEST(JkrDtCollision, BookedLossesAreTheEnergyDrop) {
+TEST(JkrSpringsCollision, BookedLossesAreTheEnergyDrop) {
   const ClusterBalance damped = jkr_cluster_balance(true, 5e-11);
   ASSERT_GT(damped.drop, 0.0);
   EXPECT_NEAR(damped.booked / damped.drop, 1.0, 2e-3);
@@ -325,26 +325,26 @@ TEST(JkrDtCollision, BookedLossesAreTheEnergyDrop) {
 // pointers (the twist keeps its sign), so every grain, known by its id, feels
 // the same force and torque before and after (to round-off: the pair's
 // arithmetic runs with i and j exchanged).
-TEST(JkrDtPair, AFlippedPairKeepsItsLoads) {
+TEST(JkrSpringsPair, AFlippedPairKeepsItsLoads) {
   SimulationSettings ss;
   ss.skin = 0.1 * kR;
   ss.sort_grains = false;
   Particles p;
   p.add(kCentre, {}, kR, kSilica.density, 0, {2e5, 0, 1e5});
   p.add(kCentre + Vec3{2.0 * kR - kScales.equilibrium_overlap(), 0, 0}, {}, kR, kSilica.density, 1, {0, -3e5, 2e5});
-  Simulation sim(std::move(p), Box{kBox}, JkrDtModel(kSilica, jkr_settings(false)), ss);
+  Simulation sim(std::move(p), Box{kBox}, JkrSpringsModel(kSilica, jkr_settings(false)), ss);
   sim.run(200);  // the spins load every spring
   // The reference: the same state evaluated once more without the flip.
   Simulation ref = sim;
   ref.refresh();
-  const JkrDtContact before = *ref.pair_state<JkrDtContact>(0, 1);
+  const JkrSpringsContact before = *ref.pair_state<JkrSpringsContact>(0, 1);
   ASSERT_NE(before.springs.twist, 0.0);
   const Vec3 f0 = ref.particles().force[0], t0 = ref.particles().torque[0], t1 = ref.particles().torque[1];
   permute(sim.particles(), {1, 0});  // grain id 1 is now index 0
   sim.refresh();
   const Particles& q = sim.particles();
   ASSERT_EQ(q.id[0], 1u);
-  const JkrDtContact* after = sim.pair_state<JkrDtContact>(0, 1);
+  const JkrSpringsContact* after = sim.pair_state<JkrSpringsContact>(0, 1);
   ASSERT_NE(after, nullptr);
   EXPECT_EQ(after->springs.pointer_i, before.springs.pointer_j);
   EXPECT_EQ(after->springs.pointer_j, before.springs.pointer_i);
@@ -355,21 +355,21 @@ TEST(JkrDtPair, AFlippedPairKeepsItsLoads) {
   EXPECT_GT(norm(t0), 0.0);
 }
 
-TEST(JkrDtPair, BadSettingsAreInputErrors) {
+TEST(JkrSpringsPair, BadSettingsAreInputErrors) {
   ModelSettings no_adhesion = jkr_settings();
   no_adhesion.adhesion = false;
-  EXPECT_THROW(JkrDtModel(kSilica, no_adhesion), InputError);
+  EXPECT_THROW(JkrSpringsModel(kSilica, no_adhesion), InputError);
   ModelSettings coarse = jkr_settings();
   coarse.time_step = 1e-10;  // t_c / 20 = 84 ps
   try {
-    JkrDtModel law(kSilica, coarse);
+    JkrSpringsModel law(kSilica, coarse);
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("model.time_step"), std::string::npos) << e.what();
   }
   Material wide = kSilica;
   wide.rolling_yield_distance = 1e-7;  // beyond a0 = 19 nm
-  EXPECT_THROW(JkrDtModel(wide, jkr_settings()), InputError);
+  EXPECT_THROW(JkrSpringsModel(wide, jkr_settings()), InputError);
   try {
     pair_run(2.0 * kR + 1e-9, {}, {}, jkr_settings(), 1, {}, {}, 1e-10 / kR);  // skin 0.1 nm < delta_c
     FAIL() << "no error";

@@ -57,12 +57,12 @@ Simulation run_block(const char* law, const Vec3& centre, int threads) {
 }
 
 TEST(OneEngine, BothLawsGiveTheSameBitsOnAnyThreadCount) {
-  for (const char* law : {kRingl2012Law, kJkrDtLaw})
+  for (const char* law : {kRingl2012Law, kJkrSpringsLaw})
     for (const Vec3 centre : {Vec3{kBox / 2, kBox / 2, kBox / 2}, Vec3{0, 0, 0}}) {
       SCOPED_TRACE(std::string(law) + (centre.x == 0.0 ? ", at the box corner" : ", inside the box"));
       const Simulation one = run_block(law, centre, 1);
       ASSERT_EQ(one.law_name(), law);
-      EXPECT_EQ(one.keeps_pair_state(), std::string(law) == kJkrDtLaw);
+      EXPECT_EQ(one.keeps_pair_state(), std::string(law) == kJkrSpringsLaw);
       EXPECT_GT(one.neighbors().builds(), 2u);
       ForceSchedule schedule;
       schedule.build(one.neighbors(), one.neighbors().reference_positions(), one.box());
@@ -90,7 +90,7 @@ TEST(OneEngine, BothLawsGiveTheSameBitsOnAnyThreadCount) {
 // and moves as the same dimer inside the box does, to round-off.
 TEST(OneEngine, AContactAcrossThePeriodicBoundaryHoldsApart) {
   const Material m = silica();
-  const ModelSettings s = settings_for(kJkrDtLaw);
+  const ModelSettings s = settings_for(kJkrSpringsLaw);
   const jkr::Scales scales = like_grain_scales(m);
   const double r = m.grain_radius, gap = 2.0 * r - scales.equilibrium_overlap();
   // (m/4) v^2 just below the work to pull the contact from equilibrium to its break.

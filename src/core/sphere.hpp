@@ -1,0 +1,12 @@
+#pragma once
+// The mass of a solid sphere, m = 4/3 pi r^3 rho [kg], for radius r [m] and
+// density rho [kg/m^3]: the one expression every grain mass comes from.
+#include <numbers>
+
+namespace dustsim {
+
+inline double sphere_mass(double radius, double density) {
+  return 4.0 / 3.0 * std::numbers::pi * radius * radius * radius * density;
+}
+
+}  // namespace dustsim
