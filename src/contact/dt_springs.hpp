@@ -33,13 +33,13 @@
 // spring energy removed is the energy dissipated by that mechanism. For
 // rolling at the yield limit that is k_r xi_crit per unit path of xi, which
 // makes E_roll = 6 pi^2 gamma R_red xi_crit the energy to roll a quarter turn
-// (relative rotation pi / 2).
+// (relative rotation pi / 2): rolling::rolling_energy.
 #include <cmath>
 #include <numbers>
 
 #include "core/vec3.hpp"
 
-namespace dustsim::dt_springs {
+namespace dustsim::dominik_tielens {
 
 // The springs' constants of one pair.
 struct Params {
@@ -65,11 +65,6 @@ struct Params {
             (2.0 - poisson_ratio) * a0 / (16.0 * pi),
             rolling_critical,
             1.0 / (16.0 * pi)};
-  }
-
-  // E_roll = k_r xi_crit (pi / 2) R_red = 6 pi^2 gamma R_red xi_crit [J]
-  double rolling_energy(double reduced_radius) const {
-    return rolling_stiffness * rolling_critical * 0.5 * std::numbers::pi * reduced_radius;
   }
 };
 
@@ -195,19 +190,13 @@ inline SpringLoads loads_by_spring(const State& s, const Params& p, const Vec3& 
           {Vec3{}, -kt_phi, kt_phi}};
 }
 
-// The springs' force and torques together, the sum of loads_by_spring's;
-// `distance` = |x_i - x_j| [m]. Written as one expression, not as that sum:
-// the compiler fuses its multiply-adds differently, and the motion's bits
-// stay those of the runs made before the per-spring loads existed.
+// The springs' force and torques together: the sum of loads_by_spring's
+// (only the sliding spring exerts a force); `distance` = |x_i - x_j| [m].
 inline Loads loads(const State& s, const Params& p, const Vec3& normal, double distance, double radius_i,
                    double radius_j, double reduced_radius) {
-  const Displacements d = displacements(s, normal, radius_i, radius_j, reduced_radius);
-  const Vec3 ks_zeta = p.sliding_stiffness * d.sliding;
-  const Vec3 kr_xi = (p.rolling_stiffness * reduced_radius) * d.rolling;
-  const Vec3 kt_phi = (p.twisting_stiffness * d.twist) * normal;
-  return {(d.lever / distance) * ks_zeta,
-          -radius_i * cross(s.pointer_i, ks_zeta) - cross(s.pointer_i, kr_xi) - kt_phi,
-          radius_j * cross(s.pointer_j, ks_zeta) - cross(s.pointer_j, kr_xi) + kt_phi};
+  const SpringLoads l = loads_by_spring(s, p, normal, distance, radius_i, radius_j, reduced_radius);
+  return {l.sliding.force_i, l.sliding.torque_i + l.rolling.torque_i + l.twisting.torque_i,
+          l.sliding.torque_j + l.rolling.torque_j + l.twisting.torque_j};
 }
 
 // Each spring's elastic energy [J].
@@ -230,4 +219,4 @@ inline double energy(const State& s, const Params& p, const Vec3& normal, double
   return energies(s, p, normal, radius_i, radius_j, reduced_radius).total();
 }
 
-}  // namespace dustsim::dt_springs
+}  // namespace dustsim::dominik_tielens

@@ -11,6 +11,7 @@
 #include <unordered_set>
 
 #include "core/error.hpp"
+#include "core/sphere.hpp"
 #include "engine/spatial_order.hpp"
 #include "io/checkpoint.hpp"
 #include "io/grain_file.hpp"
@@ -26,12 +27,12 @@ std::string path_in(const std::string& dir, const std::string& name) { return (s
 nlohmann::json state_metadata(const Simulation& sim, const Material& mat) {
   return {{"kind", "state"}, {"density", mat.density}, {"box", sim.box().side}, {"periodic", sim.box().periodic},
           {"step", sim.steps()}, {"time", sim.time()}, {"time_step", sim.time_step()},
-          {"contact_law", sim.history() ? kJkrDtLaw : kRingl2012Law}};
+          {"contact_law", sim.law_name()}};
 }
 
 nlohmann::json state_file_metadata(const Simulation& sim, const Material& mat) {
   nlohmann::json meta = state_metadata(sim, mat);
-  if (sim.history()) {
+  if (sim.keeps_pair_state()) {
     const Particles& p = sim.particles();
     nlohmann::json contacts = nlohmann::json::array();
     for (const auto& [i, j] : sim.contact_pairs()) contacts.push_back({p.id[i], p.id[j]});
@@ -43,10 +44,10 @@ nlohmann::json state_file_metadata(const Simulation& sim, const Material& mat) {
 ContactList state_contacts(const GrainFile& file, const Box& box, const std::string& path) {
   const nlohmann::json& meta = file.metadata;
   const nlohmann::json law = meta.value("contact_law", nlohmann::json(kRingl2012Law));
-  if (law != kRingl2012Law && law != kJkrDtLaw)
+  if (law != kRingl2012Law && law != kJkrSpringsLaw)
     throw InputError(path, "contact_law " + law.dump(), "must be \"ringl2012\" or \"jkr-dt\"");
   if (!meta.contains("contacts")) {
-    if (law == kJkrDtLaw)
+    if (law == kJkrSpringsLaw)
       throw InputError(path, "contact_law \"jkr-dt\"",
                        "a jkr-dt state needs its formed contacts (\"contacts\", written with initial.grains and "
                        "final.grains): the overlaps alone do not tell them");
@@ -132,7 +133,7 @@ EscapedGrains::EscapedGrains(const std::string& path, bool resume, const Particl
 }
 
 void EscapedGrains::add(const Particles& p, std::size_t i) {
-  const double density = p.mass[i] / (4.0 / 3.0 * std::numbers::pi * std::pow(p.radius[i], 3));
+  const double density = p.mass[i] / sphere_mass(p.radius[i], 1.0);
   grains_.add(p.position[i], p.velocity[i], p.radius[i], density, p.origin[i], p.spin[i]);
   grains_.id.back() = p.id[i];
 }
@@ -155,7 +156,7 @@ void save_checkpoint(const std::string& dir, const Simulation& sim, const Materi
   c.metadata["touched"] = ctx.touched;
   const std::optional<double> wall = ctx.wall_seconds();
   c.metadata["wall_seconds"] = wall ? nlohmann::json(*wall) : nlohmann::json(nullptr);
-  if (const HistoryForces* h = sim.history()) c.metadata["history"] = history_to_json(h->entries());
+  if (sim.keeps_pair_state()) c.metadata["history"] = history_to_json(sim.history_entries());
   if (sim.books_losses()) c.metadata["dissipated"] = to_json(sim.dissipated());
   c.particles = sim.particles();
   c.reference_positions = sim.neighbors().reference_positions();
