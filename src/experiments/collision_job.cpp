@@ -326,8 +326,7 @@ nlohmann::json run_collision_job(const Config& given, const JobOptions& options)
   result["time"] = sim.time();
   add_settle_results(result, settle, schedule, ctx, end_step);
   result["contact_law"] = config.model.contact;
-  const std::string reading = reference_reading(config.material);
-  result["material_reading"] = reading.empty() ? nlohmann::json(nullptr) : nlohmann::json(reading);
+  result["material_reading"] = reading_json(config.material);
   result["v_sound"] = sound_speed_json(config.material, result["clusters"]);
   if (sim.books_losses()) result["dissipated"] = to_json(sim.dissipated());
   result["resumed_from_step"] = resumed.step;

@@ -32,7 +32,7 @@ nlohmann::json derived_json(const Material& m, const ModelSettings& s) {
           {"sound_speed_factor", d.sound_speed_factor},
           {"sound_speed_reference_contacts", kReferenceContacts},
           {"sound_speed", sound_speed(m, kReferenceContacts)},
-          {"reference_reading", reference_reading(m).empty() ? nlohmann::json(nullptr) : nlohmann::json(reference_reading(m))}};
+          {"reference_reading", reading_json(m)}};
 }
 
 nlohmann::json to_json(const ClusterStructure& s) {
@@ -127,6 +127,11 @@ nlohmann::json to_json(const CollisionOutcome& o) {
           {"small_fragments", {{"count", o.small_fragments}, {"grains_from", o.small_fragment_grains_from}}},
           {"escaped", {{"fragments", o.escaped_fragments}, {"grains", o.escaped_grains}}},
           {"partners", to_json(o.partners)}};
+}
+
+nlohmann::json reading_json(const Material& m) {
+  const std::string reading = reference_reading(m);
+  return reading.empty() ? nlohmann::json(nullptr) : nlohmann::json(reading);
 }
 
 nlohmann::json version_json() { return {{"version", kVersion}, {"git", kGitVersion}}; }

@@ -27,4 +27,8 @@ nlohmann::json to_json(const CollisionOutcome& o);
 // The code version, for every result.
 nlohmann::json version_json();
 
+// The material's reading of the reference (reference_reading, core/material.hpp)
+// as JSON: "as run", "as printed", or null for any other material.
+nlohmann::json reading_json(const Material& m);
+
 }  // namespace dustsim

@@ -17,6 +17,8 @@
 #include "experiments/two_grain.hpp"
 #include "io/atomic_file.hpp"
 #include "io/config.hpp"
+#include "io/config_keys.hpp"
+#include "io/json_report.hpp"
 #include "sweep/fragment_statistics.hpp"
 #include "sweep/study_results.hpp"
 
@@ -36,18 +38,14 @@ using BValues = std::map<std::pair<std::size_t, double>, std::vector<double>>;  
 std::string run_reading(const nlohmann::json& result) {
   const auto config = result.find("config");
   if (config == result.end() || !config->contains("material")) return "";
-  Material m;
-  const nlohmann::json& j = config->at("material");
-  m.name = j.value("preset", m.name);
-  m.grain_radius = j.at("grain_radius").get<double>();
-  m.grain_radius_spread = j.value("grain_radius_spread", 0.0);
-  m.density = j.at("density").get<double>();
-  m.youngs_modulus = j.at("youngs_modulus").get<double>();
-  m.poisson_ratio = j.at("poisson_ratio").get<double>();
-  m.surface_energy = j.at("surface_energy").get<double>();
-  m.damping_time = j.at("damping_time").get<double>();
-  m.rolling_yield_distance = j.at("rolling_yield_distance").get<double>();
-  return reference_reading(m);
+  // Each recorded [material] number through the key table's setter (a key a
+  // run did not record keeps its default).
+  const nlohmann::json& recorded = config->at("material");
+  Config c;
+  for (const ConfigKey& k : config_keys())
+    if (k.section() == "material" && k.kind == KeyKind::real && recorded.contains(k.name()))
+      k.set(c, recorded.at(k.name()).get<double>());
+  return reference_reading(c.material);
 }
 
 // A filling-factor reading of results.json's "filling_factor_readings" as a
@@ -251,9 +249,7 @@ nlohmann::json constants_json(const std::vector<StudyRun>& runs, const Material&
                                                     ? "the measured relative v_frag of the dimer (report.v_frag = 0)"
                                                     : "report.v_frag"},
                               {"v_frag_reference", kReferenceVfrag},
-                              {"material_reading", reference_reading(material).empty()
-                                                       ? nlohmann::json(nullptr)
-                                                       : nlohmann::json(reference_reading(material))},
+                              {"material_reading", reading_json(material)},
                               {"v_frag_dimer_relative", dimer.relative},
                               {"v_frag_dimer_per_grain", dimer.per_grain},
                               {"e_break", dimer.break_energy},
