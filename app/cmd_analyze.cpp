@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "common.hpp"
+#include "core/interrupt.hpp"
 #include "experiments/collision_job.hpp"
 #include "experiments/run_files.hpp"
 #include "io/atomic_file.hpp"
@@ -23,6 +24,7 @@ void register_analyze(CLI::App& app) {
   cmd->add_option("STATE", opts->state, "A grain file (e.g. runs/<run>/final.grains)")->required();
   cmd->add_option("--out", opts->out, "Also write analysis.json, a dump, and pictures into this folder");
   cmd->callback([opts] {
+    install_interrupt_handlers();  // the analysis polls it
     const Config c = load(opts->common);
     const GrainFile f = read_grain_file(opts->state);
     const Box box = state_box(f, opts->state);

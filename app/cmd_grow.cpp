@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include "common.hpp"
+#include "core/interrupt.hpp"
 #include "experiments/cluster_report.hpp"
 #include "io/grain_file.hpp"
 
@@ -56,6 +57,7 @@ void register_grow(CLI::App& app) {
   cmd->add_option("--out", opts->out, "Write the cluster to this grain file");
   cmd->add_option("--in", opts->in, "Read a cluster file and measure it instead of growing one");
   cmd->callback([opts] {
+    install_interrupt_handlers();  // growth polls it
     std::vector<std::string> extra;
     if (opts->kind) extra.push_back(fmt::format("collision.cluster_kind=\"{}\"", *opts->kind));
     if (opts->grains) extra.push_back(fmt::format("collision.grains={}", *opts->grains));

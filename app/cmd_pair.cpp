@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include "common.hpp"
+#include "core/interrupt.hpp"
 #include "experiments/two_grain.hpp"
 #include "io/config_keys.hpp"
 #include "experiments/two_grain_json.hpp"
@@ -25,6 +26,7 @@ void register_pair(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--no-adhesion", opts->no_adhesion, "Switch the adhesion force off");
   cmd->callback([opts] {
+    install_interrupt_handlers();  // the two-grain loops poll it
     std::vector<std::string> extra;
     if (opts->no_adhesion) extra.push_back("model.adhesion=false");
     const Config c = load(opts->common, extra);
@@ -33,7 +35,9 @@ void register_pair(CLI::App& app) {
     Material pair_grains = c.material;
     pair_grains.grain_radius_spread = 0.0;
     check_time_step(pair_grains, c.model, opts->spec.speed);
-    const PairCollisionResult r = run_pair_collision(c.material, c.model, opts->spec);
+    PairCollisionSpec spec = opts->spec;
+    spec.allow_long_run = c.run.allow_long_run;
+    const PairCollisionResult r = run_pair_collision(c.material, c.model, spec);
     if (opts->common.json) {
       nlohmann::json j = to_json(r);
       j["speed"] = opts->spec.speed;

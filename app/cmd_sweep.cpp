@@ -38,7 +38,7 @@ ReportSummary report_of(const std::string& study_dir, bool skip_damaged) {
   const StudyResults study = load_study_results(study_dir);
   check_damaged(study, study_dir, skip_damaged);
   return write_report(study, study_dir, [](const Config& c) {
-    return find_fragmentation_velocity(c.material, c.model, 1e-4);
+    return find_fragmentation_velocity(c.material, c.model, 1e-4, c.run.allow_long_run);
   });
 }
 

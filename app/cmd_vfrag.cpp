@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include "common.hpp"
+#include "core/interrupt.hpp"
 #include "experiments/two_grain.hpp"
 #include "io/config_keys.hpp"
 #include "experiments/two_grain_json.hpp"
@@ -21,8 +22,9 @@ void register_vfrag(CLI::App& app) {
       ->check(CLI::Range(1e-9, 0.5))
       ->capture_default_str();
   cmd->callback([opts] {
+    install_interrupt_handlers();  // the two-grain loops poll it
     const Config c = load(opts->common);
-    const FragmentationVelocity v = find_fragmentation_velocity(c.material, c.model, opts->tolerance);
+    const FragmentationVelocity v = find_fragmentation_velocity(c.material, c.model, opts->tolerance, c.run.allow_long_run);
     if (opts->common.json) {
       nlohmann::json j = to_json(v);
       j["material"] = section_json(c, "material");

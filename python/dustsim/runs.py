@@ -16,6 +16,17 @@ except ImportError:  # pandas is optional
     _pandas = None
 
 
+def _read_json(path):
+    """A JSON file's contents; a damaged file is an InputError naming it."""
+    path = pathlib.Path(path)
+    try:
+        return json.loads(path.read_text())
+    except json.JSONDecodeError as e:
+        raise _dustsim.InputError(f"{path}: not valid JSON ({e.msg} at line {e.lineno}, column {e.colno})") from e
+    except UnicodeDecodeError as e:
+        raise _dustsim.InputError(f"{path}: not valid JSON (not UTF-8 text: {e.reason} at byte {e.start})") from e
+
+
 def read_grains(path):
     """A grain file (clusters and states): {"metadata": dict, and per grain
     "position", "velocity", "spin" (n, 3), "radius", "mass", "id", "origin"}
@@ -57,7 +68,7 @@ def load_run(run_dir):
     results_path = run / "results.json"
     if not results_path.exists():
         raise FileNotFoundError(f"{run}: no results.json (not a finished dustsim run folder)")
-    out = {"run_dir": str(run), "results": json.loads(results_path.read_text())}
+    out = {"run_dir": str(run), "results": _read_json(results_path)}
     for name in ("timeseries", "settle"):
         if (run / f"{name}.csv").exists():
             out[name] = _table(_read_csv(run / f"{name}.csv"))
@@ -97,7 +108,7 @@ def load_study(study_dir):
         raise FileNotFoundError(f"{study_dir}: no jobs/*/results.json (run the study with `dustsim sweep` first)")
     columns = {name: [] for name in ("job", *_SETUP, *_OUTCOME)}
     for path in jobs:
-        r = json.loads(path.read_text())
+        r = _read_json(path)
         columns["job"].append(path.parent.name)
         for name, where in _SETUP.items():
             columns[name].append(_get(r, where))
@@ -113,5 +124,5 @@ def read_table(path):
     table as a dict, a CSV table as a DataFrame (or dict of arrays)."""
     path = pathlib.Path(path)
     if path.suffix == ".json":
-        return json.loads(path.read_text())
+        return _read_json(path)
     return _table(_read_csv(path))

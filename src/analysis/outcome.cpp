@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "analysis/filling_factor.hpp"
+#include "core/interrupt.hpp"
 
 namespace dustsim {
 
@@ -116,6 +117,7 @@ CollisionOutcome analyze_outcome(const Particles& p, const Box& box, const Conta
   double largest_filling = 0.0;  // of the largest fragment here, whatever its size
   std::vector<FragmentFilling> filling;  // every fragment's, escaped ones included
   for (std::size_t f = 0; f < members.size(); ++f) {
+    throw_if_interrupted("analysing a state");  // about a second for 2 x 250,000 grains
     const auto& m = members[f];
     std::vector<double> phi;
     if (m.size() <= kLargeFragment) {

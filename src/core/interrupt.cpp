@@ -3,6 +3,8 @@
 #include <atomic>
 #include <csignal>
 
+#include <fmt/format.h>
+
 namespace dustsim {
 
 namespace {
@@ -20,5 +22,11 @@ void install_interrupt_handlers() {
 
 int interrupt_signal() { return g_signal; }
 void clear_interrupt() { g_signal = 0; }
+void raise_interrupt(int signal) { g_signal = signal; }
+
+void throw_if_interrupted(const char* doing) {
+  if (const int sig = g_signal.load(std::memory_order_relaxed); sig != 0)
+    throw Interrupted(sig, fmt::format("interrupted by signal {} while {}", sig, doing));
+}
 
 }  // namespace dustsim

@@ -13,6 +13,13 @@ void install_interrupt_handlers();
 int interrupt_signal();
 // For tests: forget a received signal.
 void clear_interrupt();
+// For tests: behave as if `signal` had arrived.
+void raise_interrupt(int signal);
+// The waits outside the step loop (growing clusters, the two-grain searches,
+// the analysis of large states) call this often enough that a signal stops
+// them within a second: throws Interrupted ("interrupted by signal N while
+// <doing>") if SIGINT or SIGTERM arrived. Costs one relaxed atomic load.
+void throw_if_interrupted(const char* doing);
 
 class Interrupted : public std::runtime_error {
  public:

@@ -74,7 +74,7 @@ SettleSettings settle_settings(const Config& config) {
   s.window = config.run.settle_window;
   s.contact_change = config.run.settle_contact_change;
   s.internal_energy = config.run.settle_internal_energy;
-  const FragmentationVelocity vfrag = find_fragmentation_velocity(config.material, config.model, 1e-4);
+  const FragmentationVelocity vfrag = find_fragmentation_velocity(config.material, config.model, 1e-4, config.run.allow_long_run);
   s.event_energy = std::min(derive(config.material).rolling_energy, vfrag.break_energy);
   s.margin = 2.0 * config.material.grain_radius;
   s.periodic = config.collision.boundary == "periodic";
@@ -185,6 +185,7 @@ Simulation start_or_resume(Config& config, const JobOptions& options, RunContext
   }
   prepare_new_run_folder(dir, options.overwrite);
   CollisionSetup setup = set_up_collision(config.material, config.collision, config.model);
+  check_run_cost(config, static_cast<double>(setup.particles.size()));  // clusters from files: their grains
   ctx.setup = setup_json(setup, config.collision);
   config.collision.box = setup.box.side;
   write_text_atomically(path_in(dir, "config.toml"), to_toml_text(config));

@@ -10,8 +10,10 @@ MeasuredLaw measure_law(const Config& c) {
   const bool jkr = c.model.contact == kJkrSpringsLaw;
   ModelSettings pair_law = c.model;
   if (!jkr) pair_law.adhesion = false;
-  return {run_pair_collision(c.material, pair_law, PairCollisionSpec{}).restitution, jkr,
-          find_fragmentation_velocity(c.material, c.model, 1e-4)};
+  PairCollisionSpec pair;
+  pair.allow_long_run = c.run.allow_long_run;
+  return {run_pair_collision(c.material, pair_law, pair).restitution, jkr,
+          find_fragmentation_velocity(c.material, c.model, 1e-4, c.run.allow_long_run)};
 }
 
 nlohmann::json material_report(const Config& c) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <filesystem>
+#include <stdexcept>
 #include <string_view>
 #include <system_error>
 
@@ -55,7 +56,8 @@ void prepare_new_run_folder(const std::string& dir, bool overwrite, const std::s
                                  names));
   }
   for (const std::string& name : found) fs::remove(fs::path(dir) / name);
-  fs::create_directories(dir);
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error(fmt::format("cannot create the run folder {}: {}", dir, ec.message()));
 }
 
 }  // namespace dustsim

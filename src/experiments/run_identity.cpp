@@ -35,7 +35,7 @@ std::string exact_text(const KeyValue& v) {
 bool determines_trajectory(const std::string& key) {
   if (key == "output.energy_by_mechanism") return true;
   return !key.starts_with("output.") && !key.starts_with("report.") && key != "engine.threads" &&
-         key != "collision.duration";
+         key != "collision.duration" && key != "run.allow_long_run";
 }
 
 std::map<std::string, std::string> trajectory_keys(const Config& c) {

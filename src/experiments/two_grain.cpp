@@ -4,10 +4,14 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "contact/derived_constants.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "core/validate.hpp"
 #include "engine/simulation.hpp"
+#include "io/config.hpp"
 #include "io/config_keys.hpp"
 
 namespace dustsim {
@@ -61,6 +65,18 @@ double kinetic_energy(const Simulation& sim) {
   return e.translational + e.rotational;
 }
 
+// Refuses a two-grain experiment of more than kMaxRunSteps steps (at most
+// `simulated` seconds at dt) unless allowed: a time step far below the
+// contact's needs, such as 1e-30 s, would otherwise run for ever.
+void check_steps(double simulated, double dt, const char* experiment, bool allowed) {
+  const double steps = simulated / dt;
+  if (allowed || steps <= kMaxRunSteps) return;
+  throw InputError("model.time_step", format_value(dt),
+                   fmt::format("gives {} up to {:.3g} steps ({} s simulated): above {:g} steps, set "
+                               "run.allow_long_run = true, or use a larger time step",
+                               experiment, steps, format_value(simulated), kMaxRunSteps));
+}
+
 // Time within the last step at which delta crossed zero, by linear interpolation.
 double crossing_time(double t_now, double dt, double overlap_before, double overlap_now) {
   const double frac = overlap_before / (overlap_before - overlap_now);
@@ -93,9 +109,11 @@ PairCollisionResult run_pair_collision(const Material& mat, const ModelSettings&
   const double dt = settings.time_step;
   // Free flight until contact: at most the gap over the approach speed, plus margin.
   const double approach_time = 2.0 * (start - 2.0 * r) / spec.speed + 10 * dt;
+  check_steps(approach_time + spec.max_time, dt, "the pair collision", spec.allow_long_run);
   PairState prev = pair_state(sim);
   double t_touch = 0.0;
   while (!res.touched && sim.time() < approach_time) {
+    throw_if_interrupted("running a two-grain experiment");
     sim.step();
     const PairState now = pair_state(sim);
     if (now.overlap > 0.0) {
@@ -110,6 +128,7 @@ PairCollisionResult run_pair_collision(const Material& mat, const ModelSettings&
   bool released = false;
   const double release = release_overlap(mat, settings);
   while (!released && sim.time() - t_touch < spec.max_time) {
+    throw_if_interrupted("running a two-grain experiment");
     sim.step();
     const PairState now = pair_state(sim);
     res.max_overlap = std::max(res.max_overlap, now.overlap);
@@ -137,6 +156,7 @@ bool dimer_splits(const Material& mat, const ModelSettings& settings, double rel
   Simulation sim = make_pair(mat, settings, centre - Vec3{dist / 2, 0, 0}, centre + Vec3{dist / 2, 0, 0},
                              {-relative_speed / 2, 0, 0}, {relative_speed / 2, 0, 0});
   while (sim.time() < max_time) {
+    throw_if_interrupted("running a two-grain experiment");
     sim.step();
     if (!in_contact(sim, pair_state(sim).overlap)) return true;
   }
@@ -144,8 +164,12 @@ bool dimer_splits(const Material& mat, const ModelSettings& settings, double rel
 }
 
 FragmentationVelocity find_fragmentation_velocity(const Material& mat, const ModelSettings& settings,
-                                                  double rel_tol) {
+                                                  double rel_tol, bool allow_long_run) {
   check_key_limits(mat, settings);
+  // The runs that do not split last the whole kDimerRunTime: about four to
+  // bracket v_frag from 0.1 m/s, then one per halving of the bracket.
+  const double trials = 4.0 + std::ceil(std::log2(1.0 / rel_tol));
+  check_steps(trials * kDimerRunTime, settings.time_step, "the v_frag search", allow_long_run);
   if (!settings.adhesion || mat.surface_energy == 0.0)
     throw InputError("adhesion", "off", "v_frag needs adhesion: without it a dimer is not bound");
   FragmentationVelocity out;

@@ -13,6 +13,7 @@ struct PairCollisionSpec {
   double speed = 1.0;          // relative approach speed v [m/s]
   double offset = 0.0;         // impact parameter: distance between the lines of motion [m], < 2R
   double max_time = 1e-6;      // give up (and call the pair stuck) after this long in contact [s]
+  bool allow_long_run = false; // run above kMaxRunSteps steps (io/config.hpp; run.allow_long_run)
 };
 
 struct PairCollisionResult {
@@ -37,10 +38,13 @@ struct PairCollisionResult {
 PairCollisionResult run_pair_collision(const Material& material, const ModelSettings& settings,
                                        const PairCollisionSpec& spec);
 
+// The v_frag search's run time per trial [s].
+inline constexpr double kDimerRunTime = 1e-6;
+
 // True if a resting dimer at the equilibrium overlap delta_equ, whose grains are
 // given speeds +-v/2 apart along their axis, opens (delta < 0) within max_time.
 bool dimer_splits(const Material& material, const ModelSettings& settings, double relative_speed,
-                  double max_time = 1e-6);
+                  double max_time = kDimerRunTime);
 
 struct FragmentationVelocity {
   double relative = 0.0;   // v_frag: midpoint of the final bracket [m/s]
@@ -59,8 +63,10 @@ inline constexpr const char* kFragmentationVelocityDefinition =
     "law (adhesion, damping, friction). E_break = (m/4) v_frag^2 is the kinetic energy of the "
     "relative motion (reduced mass m/2).";
 
-// Bisection to relative precision rel_tol on the bracket.
+// Bisection to relative precision rel_tol on the bracket. Refused (InputError
+// naming model.time_step) where the search could take more than kMaxRunSteps
+// steps (io/config.hpp), unless allow_long_run.
 FragmentationVelocity find_fragmentation_velocity(const Material& material, const ModelSettings& settings,
-                                                  double rel_tol = 1e-4);
+                                                  double rel_tol = 1e-4, bool allow_long_run = false);
 
 }  // namespace dustsim

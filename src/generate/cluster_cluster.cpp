@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 
 namespace dustsim {
 
@@ -25,6 +26,7 @@ std::vector<Vec3> collide(const std::vector<Vec3>& fixed, std::vector<Vec3> movi
   for (Vec3& x : moving) x = turn * x;
   const double reach = reach_of(fixed) + reach_of(moving);
   for (;;) {
+    throw_if_interrupted("growing a cluster");
     ++trajectories;
     const Vec3 u = rng.unit_vector();
     Vec3 e1, e2;

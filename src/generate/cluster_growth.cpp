@@ -9,6 +9,7 @@
 
 #include "analysis/filling_factor.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "core/random.hpp"
 #include "core/validate.hpp"
 #include "generate/grain_radii.hpp"
@@ -203,6 +204,7 @@ GrownCluster grow_cluster(const GrowthSpec& spec) {
   std::uint64_t spread_failures = 0;
 
   while (pos.size() < spec.grains) {
+    throw_if_interrupted("growing a cluster");
     const bool spreading = pos.size() < spreading_grains;
     std::size_t s = 0;  // index into sites (densifying)
     std::uint32_t partner;

@@ -11,6 +11,7 @@
 #include "analysis/fragments.hpp"
 #include "contact/contact_model.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "core/validate.hpp"
 #include "engine/simulation.hpp"
 #include "generate/particle_cluster.hpp"
@@ -117,6 +118,7 @@ class Compactor {
     const double closest = 0.5 * m_.grain_radius * std::cbrt(static_cast<double>(x.size()) / aim);
     const double step = spec_.wall_speed * static_cast<double>(spec_.stage_steps) * sim_.time_step();
     while (filling_factor() < aim) {
+      throw_if_interrupted("compacting a cluster");
       if (wall_ < closest) fail("the wall cannot press it that far", filling_factor());
       c = centre_of(x);
       // Part of the step as a uniform shrink of every centre about the centre of mass.
@@ -136,6 +138,7 @@ class Compactor {
     std::uint64_t steps = 0;
     do {
       if (steps >= max_steps) fail("it does not come to rest", filling_factor());
+      throw_if_interrupted("letting a compacted cluster come to rest");
       for (int k = 0; k < stages_per_check; ++k) run_stage(spec_.damping);
       steps += static_cast<std::uint64_t>(stages_per_check * spec_.stage_steps);
     } while (fastest(sim_.particles()) >= spec_.rest_speed);

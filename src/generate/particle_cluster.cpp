@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 
 namespace dustsim {
 
@@ -113,6 +114,7 @@ ParticleCluster grow_particle_cluster(const BallisticSpec& spec, int migrations)
   double reach = 0.0;
   std::size_t exact_at = 2;
   while (grid.size() < spec.grains) {
+    throw_if_interrupted("growing a cluster");
     const double n = static_cast<double>(grid.size());
     const Vec3 com = sum / n;
     const Vec3 u = rng.unit_vector();

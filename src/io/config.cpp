@@ -114,11 +114,35 @@ void check_box_resolution(const Config& c) {
 
 void check_run_length(const Config& c) {
   // The steps a collision takes: duration / dt, rounded (make_schedule).
-  if (std::llround(c.collision.duration / c.model.time_step) == 0)
+  const double steps = std::round(c.collision.duration / c.model.time_step);
+  if (steps == 0)
     throw InputError("collision.duration", format_value(c.collision.duration),
                      fmt::format("is less than half a time step (model.time_step = {} s): the run would take no "
                                  "step, and a collision that never happened has no outcome",
                                  format_value(c.model.time_step)));
+  const bool from_files = !c.collision.cluster_a.empty();
+  check_run_cost(c, from_files ? 0.0
+                               : static_cast<double>(partner_grains(c.collision, 0) + partner_grains(c.collision, 1)));
+}
+
+void check_run_cost(const Config& c, double grains) {
+  if (c.run.allow_long_run) return;
+  const double steps = std::round(c.collision.duration / c.model.time_step);
+  const double grain_steps = grains * steps;
+  if (steps <= kMaxRunSteps && grain_steps <= kMaxRunGrainSteps) return;
+  // Hours at 4e7 grain-steps/s, the whole-run speed expected of 2 x 250,000 grains on two cores.
+  const double hours = grain_steps / 4e7 / 3600.0;
+  const std::string estimate =
+      fmt::format("{:.3g} steps (collision.duration {} s / model.time_step {} s) of {:g} grains, {:.3g} grain-steps, "
+                  "about {:.3g} hours at 4e7 grain-steps/s",
+                  steps, format_value(c.collision.duration), format_value(c.model.time_step), grains, grain_steps,
+                  hours);
+  const bool too_many_steps = steps > kMaxRunSteps;
+  throw InputError(too_many_steps ? "model.time_step" : "collision.grains",
+                   too_many_steps ? format_value(c.model.time_step) : std::to_string(c.collision.grains),
+                   fmt::format("gives a collision of {}: one above {:g} steps or {:g} grain-steps needs "
+                               "run.allow_long_run = true",
+                               estimate, kMaxRunSteps, kMaxRunGrainSteps));
 }
 
 void check_settle_window(const Config& c) {

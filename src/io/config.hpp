@@ -37,6 +37,10 @@ struct RunSpec {
   double settle_window = 1e-5;          // [s] the census and contacts must hold this long
   double settle_contact_change = 0.005; // largest relative change of the contacts over the window
   double settle_internal_energy = 0.3;  // fraction of min(E_roll, E_break) a fragment's internal motion may hold per grain
+  // Runs above kMaxRunSteps steps or kMaxRunGrainSteps grain-steps are refused
+  // unless this is set (check_run_cost): such a run is almost always a typo in
+  // the time step, the duration or the grain count.
+  bool allow_long_run = false;
 };
 
 // How a study's report presents its results.
@@ -74,8 +78,19 @@ double max_safe_time_step(const Material& material, double speed);
 // unless model.allow_large_time_step: collisions, `pair`, `vfrag`.
 void check_time_step(const Material& material, const ModelSettings& model, double speed);
 // Throws InputError (collision.duration) for a run of zero steps (a duration
-// below half a time step).
+// below half a time step), and check_run_cost for the grains the config grows
+// (runs from cluster files are checked once the files are read).
 void check_run_length(const Config& c);
+
+// The costs refused without run.allow_long_run: 1e9 steps (1e-4 s at 1e-13 s),
+// and 1e13 grain-steps, ten times the size study's 2 x 250,000 grains over 2e6
+// steps, about 3 days of this project's reference machine at 4e7 grain-steps/s.
+inline constexpr double kMaxRunSteps = 1e9;
+inline constexpr double kMaxRunGrainSteps = 1e13;
+// Throws InputError naming the estimate (steps, grain-steps, and the hours at
+// 4e7 grain-steps/s) for a collision of `grains` grains in all above either
+// limit, unless run.allow_long_run.
+void check_run_cost(const Config& c, double grains);
 // Throws InputError (run.settle_window) for a window shorter than ten contact
 // times, or longer than the run while run.stop_when_settled is on.
 void check_settle_window(const Config& c);

@@ -246,6 +246,10 @@ void add_run_keys(std::vector<ConfigKey>& t) {
   t.push_back(real("run.settle_internal_energy", "", "", at_least(0),
                    "largest internal kinetic energy per grain of any fragment, as a fraction of min(E_roll, E_break)",
                    [](Config& c) -> double& { return c.run.settle_internal_energy; }));
+  t.push_back(boolean("run.allow_long_run",
+                      "run a collision of more than 1e9 steps or 1e13 grain-steps (refused without it: such costs "
+                      "are almost always a typo)",
+                      [](Config& c) -> bool& { return c.run.allow_long_run; }));
 }
 
 // [report]: `dustsim report` (docs/sweeps.md).
@@ -296,13 +300,7 @@ KeyValue convert(const ConfigKey& k, const toml::node& n) {
       if (n.is_floating_point() || n.is_integer()) return *n.value<double>();
       throw InputError(k.key, describe_node(n), "must be a number");
     case KeyKind::integer:
-      if (n.is_integer()) return *n.value<long long>();
-      if (n.is_floating_point()) {
-        // A whole number written as a float (2e3) is accepted if a long long holds it.
-        const double d = *n.value<double>();
-        if (std::isfinite(d) && d == std::floor(d) && std::abs(d) < 9.2e18) return static_cast<long long>(d);
-      }
-      throw InputError(k.key, describe_node(n), "must be an integer");
+      return integer_value(k.key, n);
     case KeyKind::boolean:
       if (n.is_boolean()) return *n.value<bool>();
       throw InputError(k.key, describe_node(n), "must be true or false");

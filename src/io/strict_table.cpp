@@ -16,6 +16,26 @@ std::string describe_node(const toml::node& node) {
   return s.str();
 }
 
+long long integer_value(const std::string& key, const toml::node& n) {
+  if (n.is_integer()) return *n.value<long long>();
+  bool out_of_range = false;
+  if (n.is_floating_point()) {
+    // 2^63 is the first double past the range; every whole double below it converts exactly.
+    const double d = *n.value<double>();
+    if (std::isfinite(d) && d == std::floor(d) && std::abs(d) < 0x1p63) return static_cast<long long>(d);
+    out_of_range = std::isfinite(d) && d == std::floor(d);
+  } else if (n.is_string()) {
+    const std::string s = *n.value<std::string>();
+    const std::size_t digits_from = !s.empty() && (s[0] == '-' || s[0] == '+') ? 1 : 0;
+    out_of_range = s.size() > digits_from &&
+                   std::all_of(s.begin() + static_cast<long>(digits_from), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+  }
+  if (out_of_range)
+    throw InputError(key, describe_node(n),
+                     "is outside the integers a key holds, -2^63 to 2^63 - 1 (9223372036854775807)");
+  throw InputError(key, describe_node(n), "must be an integer");
+}
+
 namespace {
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
@@ -93,19 +113,7 @@ void StrictTable::read(const std::string& key, std::string& out) {
 void StrictTable::read(const std::string& key, long long& out) {
   const toml::node* n = lookup(key);
   if (!n) return;
-  if (n->is_integer()) {
-    out = *n->value<long long>();
-    return;
-  }
-  if (n->is_floating_point()) {
-    // A whole number written as a float (2e3) is accepted if a long long holds it.
-    const double d = *n->value<double>();
-    if (std::isfinite(d) && d == std::floor(d) && std::abs(d) < 9.2e18) {
-      out = static_cast<long long>(d);
-      return;
-    }
-  }
-  throw InputError(full_key(key), describe_node(*n), "must be an integer");
+  out = integer_value(full_key(key), *n);
 }
 
 void StrictTable::read(const std::string& key, std::vector<double>& out) {

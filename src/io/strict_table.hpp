@@ -45,6 +45,12 @@ class StrictTable {
 // A value as an error message shows it: the TOML text, "(a table)", "(an array)".
 std::string describe_node(const toml::node& node);
 
+// The value of an integer key: a TOML integer, or a whole number written as a
+// float (2e3) that a long long holds. Otherwise an InputError naming `key`:
+// "must be an integer", or for digits beyond the 64-bit range (2^64, which
+// the override parser keeps as text), the range a key holds.
+long long integer_value(const std::string& key, const toml::node& node);
+
 // The key of `candidates` nearest to `key` by edit distance ("" if none is close).
 std::string nearest_key(const std::string& key, const std::vector<std::string>& candidates);
 

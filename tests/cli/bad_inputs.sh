@@ -93,6 +93,14 @@ check 2 'expected key=value' 'collide' '--set' 'speed'
 check 2 'not a valid TOML value' 'collide' '--set' 'v=[1,'
 check 2 'must be an integer' 'collide' '--set' 'seed=1.5'
 check 2 'collision.seed = -3: must be >= 0' 'collide' '--set' 'seed=-3'
+check 2 "collision.seed = '18446744073709551616': is outside the integers a key holds, -2^63 to 2^63 - 1" 'collide' '--set' 'seed=18446744073709551616'
+# Absurd costs are refused up front, with the estimate: a collision (the
+# config's check, for every command), the v_frag search and the pair collision.
+check 2 'model.time_step = 1e-30: gives a collision of 1.5e+25 steps' 'collide' '--set' 'dt=1e-30' '--out' 'absurd'
+[ -e absurd ] && { echo "FAIL: a refused absurd run wrote $(ls absurd)"; failures=$((failures + 1)); }
+check 2 'collision.grains = 100000000: gives a collision of 3e+05 steps' 'collide' '--set' 'n=100000000'
+check 2 'model.time_step = 1e-14: gives the v_frag search up to 1.8e+09 steps' 'vfrag' '--set' 'dt=1e-14' '--set' 't_end=1e-6' '--set' 'run.stop_when_settled=false'
+check 2 'model.time_step = 1e-15: gives the pair collision up to 1e+09 steps' 'pair' '--v' '1' '--set' 'dt=1e-15' '--set' 't_end=1e-7' '--set' 'run.stop_when_settled=false'
 check 2 'give both cluster files or neither' 'collide' '--set' 'collision.cluster_b="a.grains"'
 check 2 'material.preset = "basalt": must be "silica", "silica-printed" or "ice"' 'material' '--preset' 'basalt'
 check 2 'material.preset = "granite": must be "silica", "silica-printed" or "ice"' 'collide' '--set' 'material.preset=granite'
@@ -153,6 +161,48 @@ if ! "$dustsim" collide "${tiny[@]}" --set seed=3 --set checkpoint_every=0 --out
   echo "FAIL: --overwrite did not replace the earlier run (its checkpoint.bin must go too)"
   failures=$((failures + 1))
 fi
+
+# A read-only folder: the run stops before its first step with the path
+# named, and writes nothing. Root writes anywhere, so as root the run goes
+# as the user nobody (setpriv, util-linux).
+mkdir -p read-only/ro && chmod 555 read-only/ro
+as_user=()
+[ "$(id -u)" -eq 0 ] && as_user=(setpriv --reuid=nobody --regid=nogroup --clear-groups)
+for out in read-only/ro read-only/ro/run; do
+  count=$((count + 1))
+  status=0
+  output=$(cd read-only/.. && "${as_user[@]}" "$dustsim" collide "${tiny[@]}" --out "$out" 2>&1) || status=$?
+  if [ "$status" -eq 0 ] || [[ "$output" != *"$out"*"Permission denied"* ]] || [ -n "$(ls -A read-only/ro)" ]; then
+    echo "FAIL: a read-only --out $out: exit $status: $output; left: $(ls -A read-only/ro)"
+    failures=$((failures + 1))
+  fi
+done
+
+# Every wait can be interrupted: growth and the two-grain searches stop on
+# SIGINT / SIGTERM with exit 128 + signal and the message (a signal that came
+# before the handlers were installed would kill with the same status but no
+# message), and leave nothing written.
+# interrupted SIGNAL STATUS MESSAGE ARGS...: starts dustsim ARGS, signals it after 2 s.
+interrupted() {
+  local signal=$1 expected=$2 message=$3
+  shift 3
+  count=$((count + 1))
+  "$dustsim" "$@" > interrupted.out 2> interrupted.err &
+  local pid=$! status=0
+  sleep 2
+  kill "-$signal" "$pid"
+  wait "$pid" || status=$?
+  if [ "$status" -ne "$expected" ] || ! grep -q "$message" interrupted.err; then
+    echo "FAIL: dustsim $* with SIG$signal: exit $status (expected $expected): $(cat interrupted.err)"
+    failures=$((failures + 1))
+  fi
+}
+interrupted INT 130 'interrupted by signal 2 while growing a cluster' collide --set n=3000000 --out growing
+[ -z "$(ls -A growing 2>/dev/null)" ] || { echo "FAIL: an interrupted growth left $(ls growing)"; failures=$((failures + 1)); }
+interrupted TERM 143 'interrupted by signal 15 while growing a cluster' grow --n 3000000 --out grown.grains
+[ -e grown.grains ] && { echo "FAIL: an interrupted grow wrote grown.grains"; failures=$((failures + 1)); }
+interrupted INT 130 'interrupted by signal 2 while running a two-grain experiment' vfrag --set dt=1e-13
+interrupted TERM 143 'interrupted by signal 15 while running a two-grain experiment' pair --v 0.01 --t-max 5e-5 --set dt=1e-13
 
 echo "$count bad inputs, $failures failures"
 [ "$failures" -eq 0 ]

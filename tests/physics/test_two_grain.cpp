@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <csignal>
 
 #include "contact/derived_constants.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "core/material.hpp"
 #include "experiments/two_grain.hpp"
 #include "io/config.hpp"
@@ -208,6 +210,40 @@ TEST(IceFragmentationVelocity, UndampedMatchesWorkOfAdhesionAndDampingRaisesIt) 
   // With damping (docs/model.md: 9.0895 m/s at 5 ps, 25 % above the undamped one).
   const FragmentationVelocity v = find_fragmentation_velocity(m, ice_law(true), 1e-3);
   EXPECT_NEAR(v.relative, 9.09, 0.02);
+}
+
+// The two-grain experiments stop on a signal, and refuse up front a time step
+// that would take more than 1e9 steps unless allowed.
+TEST(TwoGrain, ExperimentsStopOnASignalAndRefuseAbsurdStepCounts) {
+  raise_interrupt(SIGINT);
+  EXPECT_THROW(run_pair_collision(silica(), ModelSettings{}, {1.0}), Interrupted);
+  EXPECT_THROW(find_fragmentation_velocity(silica(), ModelSettings{}, 1e-4), Interrupted);
+  clear_interrupt();
+
+  ModelSettings tiny_step;
+  tiny_step.time_step = 1e-30;
+  try {
+    run_pair_collision(silica(), tiny_step, {1.0});
+    ADD_FAILURE() << "dt = 1e-30 accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("model.time_step = 1e-30: gives the pair collision up to"), std::string::npos)
+        << e.what();
+  }
+  // 18 trials of 1e-6 s at 1e-15 s: 1.8e10 steps.
+  tiny_step.time_step = 1e-15;
+  try {
+    find_fragmentation_velocity(silica(), tiny_step, 1e-4);
+    ADD_FAILURE() << "a v_frag search of 1.8e10 steps accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("gives the v_frag search up to 1.8e+10 steps"), std::string::npos) << e.what();
+  }
+  // Allowed, the refusal is lifted (the signal then stops it at its first step).
+  PairCollisionSpec allowed{1.0};
+  allowed.allow_long_run = true;
+  tiny_step.time_step = 1e-30;
+  raise_interrupt(SIGINT);
+  EXPECT_THROW(run_pair_collision(silica(), tiny_step, allowed), Interrupted);
+  clear_interrupt();
 }
 
 }  // namespace

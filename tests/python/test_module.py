@@ -90,6 +90,27 @@ def test_errors():
         check(False, "load_run of a missing folder raises")
     except FileNotFoundError as e:
         check("results.json" in str(e), "load_run: a folder without results.json is named")
+    damaged = WORK / "damaged"
+    damaged.mkdir(exist_ok=True)
+    (damaged / "results.json").write_text('{"n1": 12,')
+    try:
+        dustsim.load_run(damaged)
+        check(False, "load_run of a damaged results.json raises")
+    except dustsim.InputError as e:
+        check(str(damaged / "results.json") in str(e) and "not valid JSON" in str(e),
+              f"load_run: a damaged results.json is named: {e}")
+    (WORK / "damaged.json").write_bytes(b"\xff\xfe{")
+    try:
+        dustsim.read_table(WORK / "damaged.json")
+        check(False, "read_table of a non-UTF-8 JSON file raises")
+    except dustsim.InputError as e:
+        check("damaged.json" in str(e), f"read_table: a non-UTF-8 file is named: {e}")
+    for key, value in (("collision.grains", 2**70), ("collision.seed", 2**64)):
+        try:
+            dustsim.config(set={key: value})
+            check(False, f"{key} = {value} raises")
+        except dustsim.InputError as e:
+            check(key in str(e) and "2^63 - 1" in str(e), f"{key} = {value}: the range is named: {e}")
 
 
 def test_collide_and_load():

@@ -90,6 +90,27 @@ for threads in 1 2; do
   same_run "$ref" "$killed"
 done
 
+# A disk that fills up while a checkpoint is written (a file-size limit,
+# ulimit -f, with SIGXFSZ ignored, so that write() fails with EFBIG as it
+# fails with ENOSPC on a full disk): the run stops with an error, the old
+# checkpoint is intact, no temporary is left, and resuming once there is room
+# ends as the uninterrupted run.
+full="$work/full"
+run_and_kill "disk full: " "$full" "${settings[@]}" "${booked[@]}" --set threads=1
+cp "$full/checkpoint.bin" "$work/full-checkpoint.bin"
+limit_kib=$(( $(stat -c %s "$full/checkpoint.bin") / 2048 ))  # half the checkpoint
+[ "$(stat -c %s "$full/timeseries.csv")" -lt $((limit_kib * 1024 / 2)) ] ||
+  fail "disk full: the time series would reach the file-size limit before the checkpoint does"
+status=0
+(trap '' XFSZ; ulimit -f "$limit_kib"; exec "$dustsim" collide --resume "$full" --quiet) > /dev/null 2> "$work/full.err" ||
+  status=$?
+[ "$status" -ne 0 ] || fail "disk full: the run went on"
+grep -q "checkpoint.bin.tmp.*failed (disk full?)" "$work/full.err" || fail "disk full: unclear message: $(cat "$work/full.err")"
+cmp -s "$full/checkpoint.bin" "$work/full-checkpoint.bin" || fail "disk full: the old checkpoint changed"
+if ls "$full" | grep -q '\.tmp\.'; then fail "disk full: a temporary file was left: $(ls "$full")"; fi
+"$dustsim" collide --resume "$full" --quiet > /dev/null
+same_run "$work/ref-1" "$full"
+
 # SIGTERM: a clean stop with a fresh checkpoint.
 term="$work/term"
 "$dustsim" collide "${settings[@]}" --set threads=1 --set output.checkpoint_every=0 --out "$term" > /dev/null 2> "$work/term.err" &

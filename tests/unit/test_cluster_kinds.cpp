@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <csignal>
 #include <functional>
 
 #include "contact/derived_constants.hpp"
 #include "analysis/aggregate_shape.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "core/material.hpp"
 #include "generate/aggregate.hpp"
 #include "generate/collision_setup.hpp"
@@ -31,6 +33,23 @@ CollisionSpec kind(const std::string& name, std::size_t n) {
   s.cluster_kind = name;
   s.grains = n;
   return s;
+}
+
+// Growth of every kind stops on SIGINT / SIGTERM (the flag the handler sets),
+// with the signal and what was interrupted, instead of growing on.
+TEST(ClusterKind, EveryKindsGrowthStopsOnASignal) {
+  for (const std::string_view name : kClusterKindNames) {
+    raise_interrupt(SIGTERM);
+    try {
+      grow_aggregate(silica(), ModelSettings{}, kind(std::string(name), 256), 3);
+      ADD_FAILURE() << name << ": grew on after SIGTERM";
+    } catch (const Interrupted& e) {
+      EXPECT_EQ(e.signal(), SIGTERM) << name;
+      EXPECT_NE(std::string(e.what()).find("interrupted by signal 15 while"), std::string::npos) << e.what();
+    }
+    clear_interrupt();
+  }
+  EXPECT_NO_THROW(grow_aggregate(silica(), ModelSettings{}, kind("bpca", 256), 3));
 }
 
 TEST(ClusterKind, KeyAcceptsTheKindsAndListsThemOtherwise) {

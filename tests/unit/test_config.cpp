@@ -115,6 +115,37 @@ TEST(Config, SnapshotAfterTheEndIsRefused) {
       << e;
 }
 
+// Costs above 1e9 steps or 1e13 grain-steps need run.allow_long_run; the
+// message gives the estimate. 1e9 steps exactly and 1e13 grain-steps exactly pass.
+TEST(Config, AbsurdCostsAreRefusedWithTheEstimate) {
+  std::string e = error_of("", {"dt=1e-30"});
+  EXPECT_NE(e.find("model.time_step = 1e-30: gives a collision of 1.5e+25 steps"), std::string::npos) << e;
+  EXPECT_NE(e.find("needs run.allow_long_run = true"), std::string::npos) << e;
+  EXPECT_NO_THROW(from_string("", {"dt=1e-30", "run.allow_long_run=true"}));
+  // 2 x 5e6 grains over 1e6 steps: 1e13 grain-steps, the limit itself.
+  EXPECT_NO_THROW(from_string("", {"t_end=5e-5", "n=5000000"}));
+  e = error_of("", {"t_end=5e-5", "n=5000001"});
+  EXPECT_NE(e.find("collision.grains = 5000001: gives a collision of 1e+06 steps"), std::string::npos) << e;
+  // Unequal partners count both: 5e6 + 6e6 grains.
+  e = error_of("", {"t_end=5e-5", "n=5000000", "collision.grains_b=6000000"});
+  EXPECT_NE(e.find("of 1.1e+07 grains"), std::string::npos) << e;
+  EXPECT_NO_THROW(from_string("", {"t_end=5e-3", "dt=5e-12", "n=1"}));  // 1e9 steps
+  e = error_of("", {"t_end=5.0001e-3", "dt=5e-12", "n=1"});
+  EXPECT_NE(e.find("model.time_step = 5e-12"), std::string::npos) << e;
+}
+
+// An integer beyond 64 bits (the override parser keeps 2^64 as text) is named
+// as out of range, not as "not an integer".
+TEST(Config, IntegerBeyond64BitsNamesTheRange) {
+  for (const std::string v : {"18446744073709551616", "1e19", "-1e19"}) {
+    const std::string e = error_of("", {"seed=" + v});
+    EXPECT_NE(e.find("is outside the integers a key holds, -2^63 to 2^63 - 1"), std::string::npos) << e;
+  }
+  EXPECT_NE(error_of("", {"seed=1.5"}).find("must be an integer"), std::string::npos);
+  EXPECT_NE(error_of("", {"seed=\"12a\""}).find("must be an integer"), std::string::npos);
+  EXPECT_EQ(from_string("", {"seed=9223372036854775807"}).collision.seed, 9223372036854775807ull);
+}
+
 // A huge value is shown by its start and its length, not whole.
 TEST(Config, AHugeValueIsNotEchoedWhole) {
   const std::string huge(1000000, 'x');
@@ -226,7 +257,7 @@ TEST(Config, CollisionAliases) {
   EXPECT_NE(error_of("", {"threads=-1"}).find("engine.threads = -1"), std::string::npos);
   EXPECT_NE(error_of("", {"n=2.5"}).find("must be an integer"), std::string::npos);
   // Found by fuzz_config: a huge float where an integer belongs must not overflow the cast.
-  EXPECT_NE(error_of("", {"seed=5e54"}).find("must be an integer"), std::string::npos);
+  EXPECT_NE(error_of("", {"seed=5e54"}).find("is outside the integers a key holds"), std::string::npos);
   EXPECT_EQ(from_string("", {"n=2e3"}).collision.grains, 2000u);
   EXPECT_NE(error_of("", {"collision.cluster_a=\"a.grains\""}).find("give both cluster files or neither"),
             std::string::npos);
