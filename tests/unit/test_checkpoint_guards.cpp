@@ -125,6 +125,29 @@ TEST(Guards, ExcessiveOverlapAndEnergyGrowthAreCaught) {
   const std::string energy = message(fast, e.total(), e.translational + e.rotational);
   EXPECT_NE(energy.find("total energy"), std::string::npos) << energy;
   EXPECT_EQ(energy.find("overlap by"), std::string::npos) << energy;
+  // Neither state is a large step or a coarse box: the message says so.
+  EXPECT_NE(overlap.find("neither is the cause; look at the input"), std::string::npos) << overlap;
+}
+
+// The message names the likely cause it can see: a step that moves the
+// fastest grain more than 1 % of its radius, or a box whose far side resolves
+// positions coarser than 1e-6 of it.
+TEST(Guards, TheMessageNamesTheLikelyCause) {
+  const auto message = [](const Simulation& s, double total, double kinetic) {
+    try {
+      check_health(s, total, kinetic);
+    } catch (const SimulationError& err) {
+      return std::string(err.what());
+    }
+    return std::string("no error");
+  };
+  Simulation fast = clump_sim();
+  const Energies e = fast.energies();
+  // 1e4 m/s at the clump's time step moves a grain far more than 1 % of R per step.
+  fast.particles().velocity[3] = Vec3{1e4, 0, 0};
+  const std::string step = message(fast, e.total(), e.translational + e.rotational);
+  EXPECT_NE(step.find("likely a time step too large for this speed"), std::string::npos) << step;
+  EXPECT_NE(step.find("the fastest grain, at 1e+04 m/s"), std::string::npos) << step;
 }
 
 }  // namespace
