@@ -164,19 +164,24 @@ fi
 
 # A read-only folder: the run stops before its first step with the path
 # named, and writes nothing. Root writes anywhere, so as root the run goes
-# as the user nobody (setpriv, util-linux).
-mkdir -p read-only/ro && chmod 555 read-only/ro
+# as the user nobody (setpriv, util-linux), from a copy of the binary in a
+# folder under /tmp that any user can reach (the build tree may not be).
+ro_root=$(mktemp -d)
+chmod 755 "$ro_root"
+cp "$dustsim" "$ro_root/dustsim"
+mkdir "$ro_root/ro" && chmod 555 "$ro_root/ro"
 as_user=()
 [ "$(id -u)" -eq 0 ] && as_user=(setpriv --reuid=nobody --regid=nogroup --clear-groups)
-for out in read-only/ro read-only/ro/run; do
+for out in ro ro/run; do
   count=$((count + 1))
   status=0
-  output=$(cd read-only/.. && "${as_user[@]}" "$dustsim" collide "${tiny[@]}" --out "$out" 2>&1) || status=$?
-  if [ "$status" -eq 0 ] || [[ "$output" != *"$out"*"Permission denied"* ]] || [ -n "$(ls -A read-only/ro)" ]; then
-    echo "FAIL: a read-only --out $out: exit $status: $output; left: $(ls -A read-only/ro)"
+  output=$(cd "$ro_root" && "${as_user[@]}" ./dustsim collide "${tiny[@]}" --out "$out" 2>&1) || status=$?
+  if [ "$status" -eq 0 ] || [[ "$output" != *"$out"*"Permission denied"* ]] || [ -n "$(ls -A "$ro_root/ro")" ]; then
+    echo "FAIL: a read-only --out $out: exit $status: $output; left: $(ls -A "$ro_root/ro")"
     failures=$((failures + 1))
   fi
 done
+rm -rf "$ro_root"
 
 # Every wait can be interrupted: growth and the two-grain searches stop on
 # SIGINT / SIGTERM with exit 128 + signal and the message (a signal that came
