@@ -37,6 +37,12 @@ void print_summary(const nlohmann::json& r, const std::string& dir) {
   fmt::print("results in {}/\n", dir);
 }
 
+// A verdict that may still change says so, on stderr, with --json too.
+void warn_if_unsettled(const nlohmann::json& r) {
+  if (const auto w = r.find("verdict_warning"); w != r.end() && w->is_string())
+    fmt::print(stderr, "dustsim: warning: {}\n", w->get<std::string>());
+}
+
 }  // namespace
 
 void register_collide(CLI::App& app) {
@@ -73,6 +79,7 @@ void register_collide(CLI::App& app) {
     job.overwrite = opts->overwrite;
     job.warn = [](const std::string& w) { fmt::print(stderr, "dustsim: warning: {}\n", w); };
     const nlohmann::json result = run_collision_job(c, job);
+    warn_if_unsettled(result);
     if (opts->common.json)
       print_json(result);
     else

@@ -31,7 +31,14 @@ from .runs import load_run, load_study, read_grains, read_table
 InputError.__module__ = SimulationError.__module__ = "dustsim"
 __version__ = _dustsim.__version__
 __all__ = ["material", "config", "grow", "collide", "load_run", "load_study", "read_grains", "read_table",
-           "InputError", "SimulationError"]
+           "InputError", "SimulationError", "UnsettledWarning"]
+
+
+class UnsettledWarning(UserWarning):
+    """A collision's verdict on a run that ended before its outcome settled
+    (results["settled"] is False): it may still change with a longer
+    collision.duration. Filter it as any warning, e.g.
+    warnings.simplefilter("error", dustsim.UnsettledWarning)."""
 
 
 def _toml_value(value):
@@ -121,7 +128,9 @@ def collide(config=None, out=None, set=None, progress=None, resume=False, overwr
     overwrite: a folder `out` that holds another run's files is refused
     unless this is true, which removes those files first. A resumed
     checkpoint that predates trajectory records gives a warning
-    (results["warnings"]). The engine runs with the GIL released."""
+    (results["warnings"]). A run that ended before its outcome settled gives
+    an UnsettledWarning (results["verdict_warning"]). The engine runs with
+    the GIL released."""
     if resume:
         if out is None or config is not None or overwrite:
             raise InputError(f"resume = true: continues the run folder `out` with its own config.toml; "
@@ -141,5 +150,7 @@ def collide(config=None, out=None, set=None, progress=None, resume=False, overwr
         raise
     for w in result.get("warnings", []):
         warnings.warn(w, stacklevel=2)
+    if result.get("verdict_warning"):
+        warnings.warn(result["verdict_warning"], UnsettledWarning, stacklevel=2)
     result["run_dir"] = out
     return result

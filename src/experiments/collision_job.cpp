@@ -71,7 +71,7 @@ nlohmann::json sound_speed_json(const Material& material, const nlohmann::json& 
 SettleSettings settle_settings(const Config& config) {
   SettleSettings s;
   s.stop = config.run.stop_when_settled;
-  s.window = config.run.settle_window;
+  s.window = settle_window(config.run);
   s.contact_change = config.run.settle_contact_change;
   s.internal_energy = config.run.settle_internal_energy;
   const FragmentationVelocity vfrag = find_fragmentation_velocity(config.material, config.model, 1e-4, config.run.allow_long_run);
@@ -97,7 +97,7 @@ RunSchedule make_schedule(const Config& config, double initial_energy) {
   std::sort(schedule.snapshot_steps.begin(), schedule.snapshot_steps.end());
   // Ten settle checks per window.
   schedule.settle_every = std::max<std::uint64_t>(
-      1, static_cast<std::uint64_t>(std::llround(config.run.settle_window / 10.0 / config.model.time_step)));
+      1, static_cast<std::uint64_t>(std::llround(settle_window(config.run) / 10.0 / config.model.time_step)));
   schedule.snapshot_steps.erase(std::unique(schedule.snapshot_steps.begin(), schedule.snapshot_steps.end()),
                                 schedule.snapshot_steps.end());
   schedule.initial_energy = initial_energy;
@@ -236,6 +236,17 @@ void add_settle_results(nlohmann::json& result, const SettleSettings& settle, co
                       {"waiting_for", ctx.settle.waiting_for},
                       {"census_changed_after_settling", ctx.settle.changed_after_settle}};
   if (!ctx.at_settle.is_null()) result["at_settle"] = ctx.at_settle;
+  // A verdict on a run that never settled may still change: every place that
+  // shows the outcome shows this with it (the CLI, sweep lines, Python).
+  result["verdict_warning"] =
+      ctx.settle.settled
+          ? nlohmann::json(nullptr)
+          : nlohmann::json(fmt::format(
+                "the outcome had not settled by the end of the run, t = {} s ({}): it may still change; a longer "
+                "collision.duration would tell (docs/collision.md, \"Settled outcomes\")",
+                format_value(result.at("time").get<double>()),
+                ctx.settle.waiting_for.empty() ? std::string("no settle check had run yet")
+                                               : "unmet at the last settle check: " + ctx.settle.waiting_for));
 }
 
 }  // namespace

@@ -30,7 +30,7 @@ namespace dustsim {
 struct SettleSettings {
   // The defaults are the run.* keys' (RunSpec).
   bool stop = RunSpec{}.stop_when_settled;                // end the run when settled (false: only record when)
-  double window = RunSpec{}.settle_window;                // [s]
+  double window = kDefaultSettleWindow;                    // [s]
   double contact_change = RunSpec{}.settle_contact_change;  // largest relative change of the contacts over the window
   double internal_energy = RunSpec{}.settle_internal_energy;  // fraction of the event energy each fragment's
                                                               // internal motion per grain must stay below

@@ -145,15 +145,18 @@ void check_run_cost(const Config& c, double grains) {
                                estimate, kMaxRunSteps, kMaxRunGrainSteps));
 }
 
+double settle_window(const RunSpec& run) { return run.settle_window > 0 ? run.settle_window : kDefaultSettleWindow; }
+
 void check_settle_window(const Config& c) {
   // The census must hold over many contacts' durations to mean anything: ten
   // Hertz contact times at the collision speed (at least 1 m/s).
   const double contact = hertz_contact_time(c.material, std::max(c.collision.speed, 1.0));
-  if (c.run.settle_window < 10.0 * contact)
+  if (settle_window(c.run) < 10.0 * contact)
     throw InputError("run.settle_window", format_value(c.run.settle_window),
-                     fmt::format("must be at least ten contact times, {:.3g} s at {:g} m/s", 10.0 * contact,
-                                 std::max(c.collision.speed, 1.0)));
-  if (c.run.stop_when_settled && c.run.settle_window > c.collision.duration)
+                     fmt::format("{}must be at least ten contact times, {:.3g} s at {:g} m/s",
+                                 c.run.settle_window > 0 ? "" : fmt::format("(the default, {} s) ", kDefaultSettleWindow),
+                                 10.0 * contact, std::max(c.collision.speed, 1.0)));
+  if (c.run.stop_when_settled && c.run.settle_window > 0 && c.run.settle_window > c.collision.duration)
     throw InputError("run.settle_window", format_value(c.run.settle_window),
                      fmt::format("must not exceed collision.duration = {:g} s when run.stop_when_settled = true (the "
                                  "run could never settle): shorten the window or set run.stop_when_settled = false",

@@ -34,7 +34,9 @@ struct OutputSpec {
 // collision.duration, or as soon as its outcome can no longer change.
 struct RunSpec {
   bool stop_when_settled = true;        // end at the settle time (false: run to t_end, record it)
-  double settle_window = 1e-5;          // [s] the census and contacts must hold this long
+  // [s] the census and contacts must hold this long; 0: kDefaultSettleWindow,
+  // and a run shorter than that runs to its end, marked unsettled.
+  double settle_window = 0.0;
   double settle_contact_change = 0.005; // largest relative change of the contacts over the window
   double settle_internal_energy = 0.3;  // fraction of min(E_roll, E_break) a fragment's internal motion may hold per grain
   // Runs above kMaxRunSteps steps or kMaxRunGrainSteps grain-steps are refused
@@ -91,8 +93,14 @@ inline constexpr double kMaxRunGrainSteps = 1e13;
 // 4e7 grain-steps/s) for a collision of `grains` grains in all above either
 // limit, unless run.allow_long_run.
 void check_run_cost(const Config& c, double grains);
+// The settle window where run.settle_window is 0, the default [s].
+inline constexpr double kDefaultSettleWindow = 1e-5;
+// The window a run's settle test uses: run.settle_window, or kDefaultSettleWindow where it is 0.
+double settle_window(const RunSpec& run);
 // Throws InputError (run.settle_window) for a window shorter than ten contact
-// times, or longer than the run while run.stop_when_settled is on.
+// times, or for a window given (non-zero) longer than the run while
+// run.stop_when_settled is on. The default window longer than a short run
+// is no error: that run goes to its end and its verdict is marked unsettled.
 void check_settle_window(const Config& c);
 
 // Positions are doubles in [0, box]: near x they are resolved to x 2^-52

@@ -237,8 +237,9 @@ void add_run_keys(std::vector<ConfigKey>& t) {
                       "end a collision as soon as its outcome can no longer change (false: run to t_end and "
                       "record when it settled)",
                       [](Config& c) -> bool& { return c.run.stop_when_settled; }));
-  t.push_back(real("run.settle_window", "", "s", above(0),
-                   "the fragment census and the contact count must hold this long",
+  t.push_back(real("run.settle_window", "", "s", at_least(0),
+                   "the fragment census and the contact count must hold this long; 0: 1e-5 s, and a run shorter "
+                   "than that runs to its end, marked unsettled (a window given must fit in the run)",
                    [](Config& c) -> double& { return c.run.settle_window; }));
   t.push_back(real("run.settle_contact_change", "", "", at_least(0),
                    "largest relative change of the contact count over the window",

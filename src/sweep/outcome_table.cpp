@@ -38,6 +38,7 @@ struct RunOutcome {
   double filling_factor_a = 0.0, filling_factor_b = 0.0, radius_a = 0.0, radius_b = 0.0;
   bool sticking = false;             // outcome "sticking": X = (N1 - N2) / 2N > kStickingThreshold
   bool no_contact = false;           // outcome "no contact": the clusters never touched
+  bool settled = false;              // results.json `settled`: the outcome settled before the run ended
   double m1 = 0.0, m2 = 0.0;         // N1 / 2N, N2 / 2N: equal grains, so mass fractions
   double largest_over_larger = 0.0;  // N1 / N_larger
   double growth_efficiency = 0.0;    // (N1 - N_larger) / N_smaller (analysis/outcome.hpp, partner_growth)
@@ -129,6 +130,7 @@ RunOutcome run_outcome(const StudyRun& run, const std::string& conditions) {
                                 kNoContact + "\"");
   o.sticking = outcome == "sticking";
   o.no_contact = outcome == kNoContact;
+  o.settled = r.at("settled").get<bool>();
   const double two_n = static_cast<double>(std::max<std::size_t>(o.grains, 1));
   o.m1 = static_cast<double>(r.at("n1").get<std::size_t>()) / two_n;
   o.m2 = static_cast<double>(r.at("n2").get<std::size_t>()) / two_n;
@@ -218,6 +220,9 @@ OutcomeRow row_of_b(const std::vector<const RunOutcome*>& runs, const SizeBins& 
   row.radius_b = mean_of(runs, [](const RunOutcome& r) { return r.radius_b; });
   row.sticking_probability = mean_of(runs, [](const RunOutcome& r) { return r.sticking ? 1.0 : 0.0; });
   row.no_contact_probability = mean_of(runs, [](const RunOutcome& r) { return r.no_contact ? 1.0 : 0.0; });
+  row.settled_fraction = mean_of(runs, [](const RunOutcome& r) { return r.settled ? 1.0 : 0.0; });
+  row.unsettled_runs = static_cast<std::size_t>(
+      std::count_if(runs.begin(), runs.end(), [](const RunOutcome* r) { return !r->settled; }));
   std::vector<double> m1, m2, over_larger, efficiency;
   for (const RunOutcome* r : runs) {
     m1.push_back(r->m1);
@@ -328,6 +333,8 @@ OutcomeRow average_over_b(const std::vector<OutcomeRow>& rows, const SizeBins& b
   avg.sticking_probability = weighted_mean_of(rows, w, [](const OutcomeRow& r) { return r.sticking_probability; });
   avg.no_contact_probability =
       weighted_mean_of(rows, w, [](const OutcomeRow& r) { return r.no_contact_probability; });
+  avg.settled_fraction = weighted_mean_of(rows, w, [](const OutcomeRow& r) { return r.settled_fraction; });
+  for (const OutcomeRow& r : rows) avg.unsettled_runs += r.unsettled_runs;
   avg.m1 = mixture_of(all, w, [](const OutcomeRow& r) { return r.m1; });
   avg.m2 = mixture_of(all, w, [](const OutcomeRow& r) { return r.m2; });
   avg.largest_over_larger = mixture_of(all, w, [](const OutcomeRow& r) { return r.largest_over_larger; });

@@ -16,7 +16,7 @@
 namespace dustsim {
 
 // Versions the columns and their definitions (docs/tables.md, "Versions").
-inline constexpr int kOutcomeTableSchemaVersion = 2;
+inline constexpr int kOutcomeTableSchemaVersion = 3;
 
 // What a row's two partners are. Rows with equal partners and speed share
 // one average over b.
@@ -52,6 +52,10 @@ struct OutcomeRow {
   double radius_a = 0.0, radius_b = 0.0;                  // the partners' initial bounding radii [m]
   double sticking_probability = 0.0;    // fraction of runs with outcome "sticking" (X > 0.15)
   double no_contact_probability = 0.0;  // fraction of runs with outcome "no contact" (the clusters never touched)
+  // Fraction of runs whose outcome settled before the run ended (results.json
+  // `settled`); below 1, some verdicts behind the row may still change.
+  double settled_fraction = 0.0;
+  std::size_t unsettled_runs = 0;       // runs behind the row (over all its b) that never settled
   MeanStdev m1, m2;                     // largest and second-largest fragment masses over M
   MeanStdev largest_over_larger;        // N1 / N_larger: the largest fragment's mass over the larger partner's
   MeanStdev growth_efficiency;          // (N1 - N_larger) / N_smaller (Wada et al. 2013)

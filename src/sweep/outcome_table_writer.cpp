@@ -77,6 +77,11 @@ const std::vector<Column>& columns() {
          [](const OutcomeRow& r) { return json(r.sticking_probability); }},
         {"no_contact_probability", "1", "fraction of runs with outcome \"no contact\" (the clusters never touched)",
          [](const OutcomeRow& r) { return json(r.no_contact_probability); }},
+        {"settled_fraction", "1",
+         "fraction of runs whose outcome settled before the run ended (area-weighted on averages)",
+         [](const OutcomeRow& r) { return json(r.settled_fraction); }},
+        {"all_settled", "", "true: every run behind the row settled; false: some verdicts may still change",
+         [](const OutcomeRow& r) { return json(r.unsettled_runs == 0); }},
     };
     add_mean_stdev(c, "m1_fraction", "1", "the largest fragment's mass over M", &OutcomeRow::m1, false);
     add_mean_stdev(c, "m2_fraction", "1", "the second-largest fragment's mass over M", &OutcomeRow::m2, false);

@@ -207,8 +207,9 @@ SweepSummary run_sweep(const Study& study, const SweepOptions& opt) {
         config.engine.threads = opt.threads_per_job;
         const nlohmann::json r = run_job(config, dir, note);
         status = kRan;
-        line = fmt::format("{}: {} N_s = {:.3f} X = {:.3f} phi = {:.3f}", job.id, r["outcome"].get<std::string>(),
-                           r["n_s"].get<double>(), r["x"].get<double>(), r["filling_factor"].get<double>());
+        line = fmt::format("{}: {} N_s = {:.3f} X = {:.3f} phi = {:.3f}{}", job.id, r["outcome"].get<std::string>(),
+                           r["n_s"].get<double>(), r["x"].get<double>(), r["filling_factor"].get<double>(),
+                           r.value("settled", true) ? "" : ", not settled");
       } catch (const Interrupted& e) {
         status = kInterrupted;  // its checkpoint is written: the next sweep continues it
         line = fmt::format("{}: stopped by signal {} at step {}, checkpoint written", job.id, e.signal(), e.step());

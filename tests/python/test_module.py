@@ -17,6 +17,7 @@ import sys
 import tempfile
 import threading
 import time
+import warnings
 
 import numpy as np
 
@@ -115,9 +116,21 @@ def test_errors():
 
 def test_collide_and_load():
     rows = []
-    r = dustsim.collide(SMALL, out=WORK / "py", progress=rows.append)
-    cli("collide", "--set", *SMALL_SET, "--out", str(WORK / "cli"), "--quiet")
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        r = dustsim.collide(SMALL, out=WORK / "py", progress=rows.append)
+    unsettled = [w for w in caught if issubclass(w.category, dustsim.UnsettledWarning)]
+    check(not r["settled"] and len(unsettled) == 1 and "had not settled" in str(unsettled[0].message),
+          f"collide: a run that never settled warns with UnsettledWarning ({[str(w.message) for w in caught]})")
+    shown = cli("collide", "--set", *SMALL_SET, "--out", str(WORK / "cli"), "--quiet")
+    check("dustsim: warning: the outcome had not settled by the end of the run, t = 1e-06 s (" in shown.stderr,
+          f"the CLI warns of the unsettled verdict: {shown.stderr!r}")
     ref = json.loads((WORK / "cli" / "results.json").read_text())
+    check(ref["verdict_warning"] == r["verdict_warning"], "results.json carries the warning")
+    # A short run needs no settle key: the default window longer than the run is no error.
+    short = dustsim.collide({**SMALL, "run": {}}, out=WORK / "py-short")
+    check(short["settle"]["window"] == 1e-5 and short["end_reason"] == "t_end" and not short["settled"],
+          "collide: a run shorter than the default settle window runs to its end, unsettled")
     same = all(r[k] == ref[k] for k in ("n1", "n2", "contacts", "fragment_sizes", "filling_factor", "energies"))
     check(same, "collide(dict) gives the CLI's outcome and energies, bit for bit")
     check(len(rows) == 11 and rows[-1]["step"] == rows[-1]["total_steps"] == 20000,
@@ -261,7 +274,7 @@ def test_read_table():
         check(made.returncode == 0, f"dustsim table --format {fmt} ({made.stderr.strip()})")
     csv_table = dustsim.read_table(WORK / "table.csv")
     json_table = dustsim.read_table(WORK / "table.json")
-    check(json_table["schema"] == "dustsim-outcome-table" and json_table["schema_version"] == 2,
+    check(json_table["schema"] == "dustsim-outcome-table" and json_table["schema_version"] == 3,
           "read_table(json): the schema and its version")
     runs = dustsim.load_study(study)
     rows = json_table["rows"]

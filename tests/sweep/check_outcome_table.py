@@ -21,7 +21,7 @@ import os
 import statistics
 import sys
 
-SCHEMA_LINE = "# dustsim-outcome-table schema_version=2 (docs/tables.md)"
+SCHEMA_LINE = "# dustsim-outcome-table schema_version=3 (docs/tables.md)"
 LARGE_FRAGMENT = 10  # fragments above this size are listed in large_fragments
 
 
@@ -94,6 +94,7 @@ def per_run(r, bins):
         "b": c["collision"]["impact_parameter"],
         "m0": m0, "grains": grains,
         "sticking": 1.0 if r["outcome"] == "sticking" else 0.0,
+        "settled": 1.0 if r["settled"] else 0.0,
         "m1": r["n1"] / grains, "m2": r["n2"] / grains,
         "over_larger": r["n1"] / larger, "efficiency": (r["n1"] - larger) / smaller,
         "fractions": fractions, "remnant": None,
@@ -119,6 +120,8 @@ def expected_b_row(runs):
     row = {
         "runs": len(runs),
         "sticking_probability": mean([r["sticking"] for r in runs]),
+        "settled_fraction": mean([r["settled"] for r in runs]),
+        "all_settled": all(r["settled"] == 1.0 for r in runs),
         "m1_fraction_mean": mean([r["m1"] for r in runs]), "m1_fraction_std": sd([r["m1"] for r in runs]),
         "m2_fraction_mean": mean([r["m2"] for r in runs]), "m2_fraction_std": sd([r["m2"] for r in runs]),
         "largest_over_larger_mean": mean([r["over_larger"] for r in runs]),
@@ -163,6 +166,8 @@ def expected_average(rows_by_b):
     rows = [rows_by_b[b] for b in bs]
     avg = {"runs": sum(r["runs"] for r in rows),
            "sticking_probability": sum(wi * r["sticking_probability"] for wi, r in zip(w, rows)),
+           "settled_fraction": sum(wi * r["settled_fraction"] for wi, r in zip(w, rows)),
+           "all_settled": all(r["all_settled"] for r in rows),
            "mass_fraction": [sum(wi * r["mass_fraction"][k] for wi, r in zip(w, rows))
                              for k in range(len(rows[0]["mass_fraction"]))],
            "remnant_runs": sum(r["remnant_runs"] for r in rows), "impact_offset": None}
@@ -190,7 +195,8 @@ def read_csv(path):
         fail(f"CSV line 2 is {lines[1]!r}")
     rows = list(csv.DictReader(lines[2:]))
     header = lines[2].split(",")
-    for name in ["n_a", "n_b", "mass_ratio", "v", "b_over_R", "runs", "sticking_probability", "m1_fraction_mean",
+    for name in ["n_a", "n_b", "mass_ratio", "v", "b_over_R", "runs", "sticking_probability", "settled_fraction",
+                 "all_settled", "m1_fraction_mean",
                  "m1_fraction_std", "m2_fraction_mean", "largest_over_larger_mean", "growth_efficiency_mean",
                  "tau", "tau_err", "remnant_filling_factor_mean", "remnant_radius_mean", "transfer_mass_mean",
                  "mass_fraction_1_1"]:
@@ -216,7 +222,7 @@ def main():
     study_dir, csv_path, json_path = sys.argv[1:4]
     with open(json_path) as f:
         table = json.load(f)
-    if table.get("schema") != "dustsim-outcome-table" or table.get("schema_version") != 2:
+    if table.get("schema") != "dustsim-outcome-table" or table.get("schema_version") != 3:
         fail(f"JSON schema {table.get('schema')} version {table.get('schema_version')}")
     header, csv_rows = read_csv(csv_path)
     json_rows = table["rows"]

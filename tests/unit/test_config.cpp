@@ -232,6 +232,21 @@ TEST(Config, TimeStepTooLargeForTheContactsIsRefused) {
   EXPECT_NO_THROW(from_string("", {"dt=1e-9", "model.allow_large_time_step=true"}));
 }
 
+// A short run needs no settle key: the default window (run.settle_window = 0,
+// 1e-5 s) longer than the run is no error (the run goes to its end, marked
+// unsettled); a window given longer than the run is.
+TEST(Config, ShortRunsNeedNoSettleKeyButAGivenWindowMustFit) {
+  const Config c = from_string("", {"t_end=3e-6"});
+  EXPECT_EQ(c.run.settle_window, 0.0);
+  EXPECT_EQ(settle_window(c.run), kDefaultSettleWindow);
+  EXPECT_EQ(settle_window(from_string("", {"run.settle_window=2e-6"}).run), 2e-6);
+  const std::string e = error_of("", {"t_end=3e-6", "run.settle_window=1e-5"});
+  EXPECT_NE(e.find("run.settle_window = 1e-05: must not exceed collision.duration = 3e-06 s"), std::string::npos) << e;
+  EXPECT_NO_THROW(from_string("", {"t_end=3e-6", "run.settle_window=1e-5", "run.stop_when_settled=false"}));
+  // Ten contact times at least, for the default window as for a given one.
+  EXPECT_NE(error_of("", {"run.settle_window=1e-9"}).find("must be at least ten contact times"), std::string::npos);
+}
+
 TEST(Config, CollisionAliases) {
   const Config c = from_string("", {"n=300", "phi=0.3", "v=12.5", "b=0.4", "t_end=2e-6", "seed=9", "threads=2", "box=1e-3",
                                     "run.settle_window=1e-6"});

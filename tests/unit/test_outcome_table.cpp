@@ -39,6 +39,7 @@ struct SyntheticRun {
   std::uint64_t seed = 1;
   std::vector<std::size_t> sizes;
   std::optional<Large> large;
+  bool settled = true;  // results.json `settled`
 };
 
 json results_json(const SyntheticRun& s) {
@@ -61,6 +62,7 @@ json results_json(const SyntheticRun& s) {
           {"n2", n2},
           {"x", x},
           {"outcome", x > 0.15 ? "sticking" : "fragmentation"},
+          {"settled", s.settled},
           {"fragment_sizes", sizes},
           {"large_fragments", large},
           {"impact_offset", s.b * 1e-5},
@@ -209,6 +211,27 @@ TEST(OutcomeTable, GrowthEfficiencyIsOverEveryRunRemnantOrNot) {
   EXPECT_NEAR(row["largest_over_larger_std"].get<double>(), sample_sd({1.5, 1.2, 0.1}), 1e-12);
 }
 
+// A row says how many of its verdicts settled: the fraction, area-weighted
+// on the average over b, and a flag that is false as soon as one did not.
+TEST(OutcomeTable, RowsSayWhetherTheirVerdictsSettled) {
+  std::vector<SyntheticRun> runs = three_seeds(0.2);  // all settled
+  runs.push_back({100, 100, 5.0, 0.5, 1, {190, 10}, Large{{100, 90}}, false});
+  runs.push_back({100, 100, 5.0, 0.5, 2, {180, 20}, Large{{100, 80}}});
+  runs.push_back({100, 100, 5.0, 0.8, 1, {100, 100}, Large{{100, 0}}});
+  const OutcomeTable t = outcome_table(study_of(runs), "synthetic");
+  EXPECT_DOUBLE_EQ(row_at(t, 0.2).settled_fraction, 1.0);
+  EXPECT_EQ(row_at(t, 0.2).unsettled_runs, 0u);
+  EXPECT_DOUBLE_EQ(row_at(t, 0.5).settled_fraction, 0.5);
+  EXPECT_EQ(row_at(t, 0.5).unsettled_runs, 1u);
+  // Weights 0.1, 0.5, 0.4 (TheAverageOverBIsAreaWeightedAsTheReports).
+  EXPECT_NEAR(average_row(t).settled_fraction, 0.1 + 0.5 * 0.5 + 0.4, 1e-12);
+  EXPECT_EQ(average_row(t).unsettled_runs, 1u);
+  const json j = outcome_table_json(t);
+  std::vector<bool> flags;
+  for (const json& row : j.at("rows")) flags.push_back(row.at("all_settled").get<bool>());
+  EXPECT_EQ(flags, (std::vector<bool>{true, false, true, false}));  // b = 0.2, 0.5, 0.8, the average
+}
+
 TEST(OutcomeTable, TheAverageOverBIsAreaWeightedAsTheReports) {
   // b/R = 0.2, 0.5, 0.8: trapezoid weights of 2x, 2x (dx_left + dx_right)/2 =
   // 0.06, 0.30, 0.24, normalised 0.1, 0.5, 0.4.
@@ -319,7 +342,7 @@ TEST(OutcomeTableWriter, CsvStartsWithTheSchemaVersionAndHasOneCellPerColumn) {
   std::getline(csv, schema);
   std::getline(csv, study);
   std::getline(csv, header);
-  EXPECT_EQ(schema, "# dustsim-outcome-table schema_version=2 (docs/tables.md)");
+  EXPECT_EQ(schema, "# dustsim-outcome-table schema_version=3 (docs/tables.md)");
   EXPECT_EQ(study.rfind("# study=synthetic runs=3 jobs=3 dustsim=", 0), 0u) << study;
   const std::vector<std::string> columns = split(header, ',');
   EXPECT_EQ(columns.front(), "n_a");
