@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
 project(dustsim VERSION 0.1.0 LANGUAGES CXX)
+include(GNUInstallDirs)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

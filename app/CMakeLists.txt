@@ -21,3 +21,4 @@ endif()
 target_link_libraries(dustsim PRIVATE dustsim_library CLI11::CLI11 dustsim_warnings)
 # The figure scripts are found in the source tree the binary was built from.
 target_compile_definitions(dustsim PRIVATE DUSTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+install(TARGETS dustsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

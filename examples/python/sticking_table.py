@@ -4,11 +4,12 @@ probability plotted against the speed, one line per impact parameter.
 
     build/release/dustsim sweep examples/ringl2012/phase-diagram.toml --quick
     PYTHONPATH=build/release/python /usr/bin/python3 examples/python/sticking_table.py \
-        runs/phase-diagram-quick [--dustsim build/release/dustsim] [--png sticking.png]
+        runs/phase-diagram-quick [--png sticking.png]
+
+dustsim.table() runs the dustsim program built or installed with the package
+(dustsim.executable(); $DUSTSIM overrides it).
 """
 import argparse
-import pathlib
-import subprocess
 
 import matplotlib
 
@@ -21,14 +22,10 @@ import dustsim  # noqa: E402
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("study", help="a study folder written by `dustsim sweep`")
-    ap.add_argument("--dustsim", default="build/release/dustsim", help="the dustsim program")
     ap.add_argument("--png", default="sticking.png", help="the plot")
     args = ap.parse_args()
 
-    table_path = pathlib.Path(args.study, "report", "outcome_table.json")
-    table_path.parent.mkdir(parents=True, exist_ok=True)
-    subprocess.run([args.dustsim, "table", args.study, "--format", "json", "--out", str(table_path)], check=True)
-    table = dustsim.read_table(table_path)
+    table = dustsim.table(args.study)  # also written to STUDY/report/outcome_table.json
 
     fig, ax = plt.subplots(figsize=(6, 4))
     lines = {}
@@ -46,7 +43,7 @@ def main():
     ax.set_title(f"{table['study']}: {table['runs']} runs")
     fig.tight_layout()
     fig.savefig(args.png, dpi=120)
-    print(f"table in {table_path}, plot in {args.png}")
+    print(f"table in {args.study}/report/outcome_table.json, plot in {args.png}")
 
 
 if __name__ == "__main__":

@@ -19,19 +19,28 @@ dustsim.SimulationError. Ctrl-C stops a collision cleanly (a checkpoint is
 written, `collide(..., resume=True)` continues it) and raises
 KeyboardInterrupt.
 """
+from __future__ import annotations
+
 import json
 import os
 import tempfile
 import warnings
+from typing import Any, Callable, Optional, Union
 
 from . import _dustsim
 from ._dustsim import InputError, SimulationError
+from .programs import executable, sweep, table
 from .runs import load_run, load_study, read_grains, read_table
 
 InputError.__module__ = SimulationError.__module__ = "dustsim"
 __version__ = _dustsim.__version__
 __all__ = ["material", "config", "grow", "collide", "load_run", "load_study", "read_grains", "read_table",
-           "InputError", "SimulationError", "UnsettledWarning"]
+           "sweep", "table", "executable", "InputError", "SimulationError", "UnsettledWarning"]
+
+# A configuration: a TOML file's path, or a dict of sections ({"collision": {"speed": 5}}).
+Config = Union[str, "os.PathLike[str]", dict[str, Any]]
+# Overrides: "key=value" texts, or a dict of sections or full keys.
+Overrides = Union[str, list[str], dict[str, Any]]
 
 
 class UnsettledWarning(UserWarning):
@@ -81,12 +90,13 @@ def _sources(config, set):
     return os.fspath(config), list(set)
 
 
-def config(config=None, set=None):
+def config(config: Optional[Config] = None, set: Optional[Overrides] = None) -> dict[str, Any]:
     """The resolved configuration (defaults <- file or dict <- set), every key."""
     return json.loads(_dustsim.resolved_config(*_sources(config, set)))
 
 
-def material(preset="silica", config=None, set=None):
+def material(preset: str = "silica", config: Optional[Config] = None,
+             set: Optional[Overrides] = None) -> dict[str, Any]:
     """A material's parameters, its law's derived constants (docs/model.md) and
     what two-grain runs of the law measure: the dict `dustsim material --json`
     prints. `preset` names a material preset; `set` overrides single keys."""
@@ -94,7 +104,9 @@ def material(preset="silica", config=None, set=None):
     return json.loads(_dustsim.material_report(file, [f'material.preset="{preset}"'] + overrides))
 
 
-def grow(n=None, phi=None, seed=None, kind=None, radius=None, config=None, set=None):
+def grow(n: Optional[int] = None, phi: Optional[float] = None, seed: Optional[int] = None, kind: Optional[str] = None,
+         radius: Optional[float] = None, config: Optional[Config] = None,
+         set: Optional[Overrides] = None) -> dict[str, Any]:
     """A cluster as `dustsim grow --json` describes it, plus its grains:
     "positions" (n, 3) [m] and "radii" (n) [m], and "grains" (every per-grain
     array: position, velocity, spin, radius, mass, id, origin).
@@ -114,7 +126,9 @@ def grow(n=None, phi=None, seed=None, kind=None, radius=None, config=None, set=N
     return out
 
 
-def collide(config=None, out=None, set=None, progress=None, resume=False, overwrite=False):
+def collide(config: Optional[Config] = None, out: Optional[Union[str, "os.PathLike[str]"]] = None,
+            set: Optional[Overrides] = None, progress: Optional[Callable[[dict[str, Any]], None]] = None,
+            resume: bool = False, overwrite: bool = False) -> dict[str, Any]:
     """One collision with every output file in the run folder `out` (a new
     temporary folder if None, removed again if the run fails before writing
     anything); returns results.json as a dict, with "run_dir".

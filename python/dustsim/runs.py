@@ -1,10 +1,13 @@
 """Reading what dustsim wrote: a run folder, a study folder, grain files and
 outcome tables (docs/python.md). pandas is used where it is installed
 (python3-pandas); without it, tables come back as dicts of numpy arrays."""
+from __future__ import annotations
+
 import csv
 import json
 import os
 import pathlib
+from typing import Any, Union
 
 import numpy as np
 
@@ -27,7 +30,10 @@ def _read_json(path):
         raise _dustsim.InputError(f"{path}: not valid JSON (not UTF-8 text: {e.reason} at byte {e.start})") from e
 
 
-def read_grains(path):
+PathLike = Union[str, "os.PathLike[str]"]
+
+
+def read_grains(path: PathLike) -> dict[str, Any]:
     """A grain file (clusters and states): {"metadata": dict, and per grain
     "position", "velocity", "spin" (n, 3), "radius", "mass", "id", "origin"}
     in SI units, read by the same reader as the command line."""
@@ -59,7 +65,7 @@ def _table(columns):
     return _pandas.DataFrame(columns) if _pandas is not None else columns
 
 
-def load_run(run_dir):
+def load_run(run_dir: PathLike) -> dict[str, Any]:
     """A collision's run folder: {"results": results.json as a dict,
     "timeseries": timeseries.csv (DataFrame or dict of arrays), "settle":
     settle.csv if written, "initial", "final": the grain states (read_grains)
@@ -96,7 +102,7 @@ def _get(d, path):
     return d
 
 
-def load_study(study_dir):
+def load_study(study_dir: PathLike) -> Any:
     """Every finished run of a study folder (jobs/*/results.json), one row
     each: "job", the set-up (grains, speed [m/s], impact_parameter [fraction
     of R], filling_factor_initial, cluster_kind, boundary, seed, material)
@@ -119,7 +125,7 @@ def load_study(study_dir):
     return {name: np.array(values) for name, values in columns.items()}
 
 
-def read_table(path):
+def read_table(path: PathLike) -> Any:
     """An outcome table written by `dustsim table` (docs/tables.md): a JSON
     table as a dict, a CSV table as a DataFrame (or dict of arrays)."""
     path = pathlib.Path(path)

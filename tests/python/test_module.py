@@ -295,11 +295,10 @@ def test_read_table():
 
 def test_examples():
     examples = pathlib.Path(__file__).resolve().parents[2] / "examples" / "python"
-    env = {**os.environ, "MPLBACKEND": "Agg"}
+    env = {**os.environ, "MPLBACKEND": "Agg", "DUSTSIM": DUSTSIM}
     runs = [[str(examples / "collide_and_plot.py"), "--n", "150", "--t-end", "2e-6", "--out", str(WORK / "example"),
              "--png", str(WORK / "collision.png")],
-            [str(examples / "sticking_table.py"), str(WORK / "tiny"), "--dustsim", DUSTSIM,
-             "--png", str(WORK / "sticking.png")]]
+            [str(examples / "sticking_table.py"), str(WORK / "tiny"), "--png", str(WORK / "sticking.png")]]
     for args in runs:
         done = subprocess.run([sys.executable, *args], capture_output=True, text=True, env=env, timeout=300)
         png = pathlib.Path(args[args.index("--png") + 1])

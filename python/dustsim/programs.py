@@ -1,0 +1,77 @@
+"""What the package does by running the dustsim program itself: studies
+(`dustsim sweep`) and outcome tables (`dustsim table`), docs/python.md."""
+from __future__ import annotations
+
+import os
+import pathlib
+import shutil
+import subprocess
+from typing import Any, Optional, Union
+
+from . import _dustsim, _paths
+
+PathLike = Union[str, "os.PathLike[str]"]
+
+
+def executable() -> str:
+    """The dustsim program: $DUSTSIM if set, else the one built or installed
+    with this package (<build>/dustsim, or P/bin/dustsim for a package
+    installed under the prefix P), else `dustsim` on PATH."""
+    if os.environ.get("DUSTSIM"):
+        return os.environ["DUSTSIM"]
+    beside = (pathlib.Path(__file__).parent / _paths.EXECUTABLE).resolve()
+    if beside.is_file() and os.access(beside, os.X_OK):
+        return str(beside)
+    on_path = shutil.which("dustsim")
+    if on_path:
+        return on_path
+    raise FileNotFoundError(f"the dustsim program: not at {beside} (beside the package), not on PATH; "
+                            "set DUSTSIM to its path")
+
+
+def _run(args: list[str]) -> subprocess.CompletedProcess[str]:
+    """Runs dustsim with args; its input errors (exit 2) raise InputError with
+    its message, any other failure RuntimeError."""
+    done = subprocess.run([executable(), *args], capture_output=True, text=True)
+    if done.returncode == 0:
+        return done
+    message = done.stderr.strip().removeprefix("dustsim: error: ")
+    if done.returncode == 2:
+        raise _dustsim.InputError(message)
+    raise RuntimeError(f"dustsim {' '.join(args)}: exit status {done.returncode}: {message}")
+
+
+def sweep(study: PathLike, out: Optional[PathLike] = None, quick: bool = False, parallel: Optional[int] = None,
+          threads_per_job: int = 1, report: bool = False) -> dict[str, Any]:
+    """Runs (or resumes) a study file with `dustsim sweep` into the folder
+    `out` (default runs/<study name>[-quick]); returns its summary (the
+    `--json` output: jobs run, skipped, failed, the folder)."""
+    import json
+    args = ["sweep", os.fspath(study), "--json", "--threads-per-job", str(threads_per_job)]
+    if out is not None:
+        args += ["--out", os.fspath(out)]
+    if quick:
+        args.append("--quick")
+    if parallel is not None:
+        args += ["--parallel", str(parallel)]
+    if report:
+        args.append("--report")
+    return json.loads(_run(args).stdout)
+
+
+def table(study_dir: PathLike, out: Optional[PathLike] = None, format: str = "json",
+          skip_damaged: bool = False) -> Any:
+    """The outcome table of a study folder (docs/tables.md), written by
+    `dustsim table` to `out` (default STUDY_DIR/report/outcome_table.<format>)
+    and read back with read_table: a dict (json) or a DataFrame (csv)."""
+    from .runs import read_table
+    if format not in ("csv", "json"):
+        raise _dustsim.InputError(f"format = {format!r}: must be \"csv\" or \"json\"")
+    target = pathlib.Path(out) if out is not None else pathlib.Path(study_dir, "report", f"outcome_table.{format}")
+    if out is None and pathlib.Path(study_dir, "jobs").is_dir():
+        target.parent.mkdir(exist_ok=True)  # where `dustsim report` also writes
+    args = ["table", os.fspath(study_dir), "--format", format, "--out", str(target)]
+    if skip_damaged:
+        args.append("--skip-damaged")
+    _run(args)
+    return read_table(target)

@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# `cmake --install` into a temporary prefix, then, from an unrelated folder
+# and with nothing of the repository on the path: the installed package
+# imports, knows its version from its metadata, runs the installed program,
+# grows and collides clusters, runs a tiny study and builds its outcome
+# table; the installed examples' table script runs against it.
+# Usage: install_test.sh BUILD_DIR PYTHON_DIR_IN_PREFIX SOURCE_DIR WORK_DIR
+set -euo pipefail
+build=$1 python_dir=$2 source=$3 work=$4
+rm -rf "$work"
+mkdir -p "$work/prefix" "$work/elsewhere"
+cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
+prefix=$work/prefix
+[ -x "$prefix/bin/dustsim" ] || { echo "FAIL: no $prefix/bin/dustsim"; exit 1; }
+for f in __init__.py programs.py runs.py _paths.py py.typed _dustsim.pyi; do
+  [ -e "$prefix/$python_dir/dustsim/$f" ] || { echo "FAIL: $f not installed"; exit 1; }
+done
+cp "$source/tests/sweep/tiny-study.toml" "$work/elsewhere/study.toml"
+cp "$source/examples/python/sticking_table.py" "$work/elsewhere/"
+cd "$work/elsewhere"
+# Nothing of the build or source tree on any path: Debian's python3, the prefix's package.
+env -i HOME="${HOME:-/tmp}" PATH=/usr/bin:/bin PYTHONPATH="$prefix/$python_dir" MPLBACKEND=Agg /usr/bin/python3 - "$prefix" <<'PY'
+import importlib.metadata
+import os
+import sys
+import warnings
+
+import dustsim
+
+prefix = sys.argv[1]
+failures = []
+def check(ok, what):
+    print(("ok   " if ok else "FAIL ") + what)
+    if not ok:
+        failures.append(what)
+
+check(dustsim.__file__.startswith(prefix), f"the package is the installed one ({dustsim.__file__})")
+check(importlib.metadata.version("dustsim") == dustsim.__version__,
+      f"importlib.metadata.version: {importlib.metadata.version('dustsim')}")
+check(os.path.samefile(dustsim.executable(), os.path.join(prefix, "bin", "dustsim")),
+      f"executable() is the installed program ({dustsim.executable()})")
+a = dustsim.grow(n=60, phi=0.15, seed=1)
+check(a["positions"].shape == (60, 3), "grow: a cluster as arrays")
+with warnings.catch_warnings():
+    warnings.simplefilter("ignore", dustsim.UnsettledWarning)
+    r = dustsim.collide({"collision": {"grains": 60, "filling_factor": 0.15, "duration": 1e-7},
+                         "output": {"pictures": False}}, out="run")
+check(r["steps"] == 2000 and os.path.exists("run/results.json"), "collide: a run folder here")
+summary = dustsim.sweep("study.toml", out="study", parallel=2)
+check(summary["failed"] == 0 and summary["ran"] == summary["jobs"], f"sweep: {summary}")
+table = dustsim.table("study")
+check(table["schema_version"] == 3 and table["runs"] == summary["jobs"], "table: the study's outcome table")
+try:
+    dustsim.table("no-such-study")
+    check(False, "table of a missing folder raises")
+except dustsim.InputError as e:
+    check("no-such-study" in str(e), f"table: the program's error as InputError ({e})")
+sys.exit(1 if failures else 0)
+PY
+env -i HOME="${HOME:-/tmp}" PATH=/usr/bin:/bin PYTHONPATH="$prefix/$python_dir" MPLBACKEND=Agg \
+  /usr/bin/python3 sticking_table.py study --png sticking.png > sticking.log
+[ -s sticking.png ] || { echo "FAIL: sticking_table.py wrote no plot: $(cat sticking.log)"; exit 1; }
+echo "install test passed"
