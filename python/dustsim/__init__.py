@@ -25,11 +25,12 @@ import json
 import os
 import tempfile
 import warnings
-from typing import Any, Callable, Optional, Union
+from typing import Any, Optional, Union
 
 from . import _dustsim
 from ._dustsim import InputError, SimulationError
 from .programs import executable, sweep, table
+from .progress import Progress, reporter
 from .runs import load_run, load_study, read_grains, read_table
 
 InputError.__module__ = SimulationError.__module__ = "dustsim"
@@ -127,16 +128,18 @@ def grow(n: Optional[int] = None, phi: Optional[float] = None, seed: Optional[in
 
 
 def collide(config: Optional[Config] = None, out: Optional[Union[str, "os.PathLike[str]"]] = None,
-            set: Optional[Overrides] = None, progress: Optional[Callable[[dict[str, Any]], None]] = None,
-            resume: bool = False, overwrite: bool = False) -> dict[str, Any]:
+            set: Optional[Overrides] = None, progress: Progress = None, resume: bool = False,
+            overwrite: bool = False) -> dict[str, Any]:
     """One collision with every output file in the run folder `out` (a new
     temporary folder if None, removed again if the run fails before writing
     anything); returns results.json as a dict, with "run_dir".
 
     progress: called as progress(row) at every time-series row, with the row
     as a dict (step, total_steps, time, energies [J], contacts, fragments,
-    largest_fragment); an exception in it stops the run (checkpoint written)
-    and reaches the caller. resume: continue the run in `out` from its
+    largest_fragment, wall_seconds since the call, eta_seconds: the time
+    left at the rate so far, None at the first row); an exception in it
+    stops the run (checkpoint written) and reaches the caller. "bar": a
+    progress bar (tqdm's if python3-tqdm is installed, else a line on stderr). resume: continue the run in `out` from its
     checkpoint, with the folder's own config.toml (config must be None; `set`
     may change only collision.duration, engine.threads and output.* keys).
     overwrite: a folder `out` that holds another run's files is refused
@@ -145,6 +148,10 @@ def collide(config: Optional[Config] = None, out: Optional[Union[str, "os.PathLi
     (results["warnings"]). A run that ended before its outcome settled gives
     an UnsettledWarning (results["verdict_warning"]). The engine runs with
     the GIL released."""
+    for name, flag in (("resume", resume), ("overwrite", overwrite)):
+        if not isinstance(flag, bool):
+            raise TypeError(f"collide(): {name} must be True or False, not {type(flag).__name__} {flag!r}")
+    report = reporter(progress)
     if resume:
         if out is None or config is not None or overwrite:
             raise InputError(f"resume = true: continues the run folder `out` with its own config.toml; "
@@ -157,7 +164,7 @@ def collide(config: Optional[Config] = None, out: Optional[Union[str, "os.PathLi
         out = tempfile.mkdtemp(prefix="dustsim-collide-")
     out = os.fspath(out)
     try:
-        result = json.loads(_dustsim.collide(file, overrides, out, resume, overwrite, progress))
+        result = json.loads(_dustsim.collide(file, overrides, out, resume, overwrite, report))
     except BaseException:
         if made and not os.listdir(out):
             os.rmdir(out)

@@ -7,6 +7,7 @@ import csv
 import json
 import os
 import pathlib
+import re
 from typing import Any, Union
 
 import numpy as np
@@ -43,26 +44,45 @@ def read_grains(path: PathLike) -> dict[str, Any]:
     return out
 
 
+_INTEGER = re.compile(r"[+-]?[0-9]+")
+
+
+def _typed(cells):
+    """A CSV column as numpy: int64 where every cell is an integer, bool where
+    every cell is true or false, float64 (NaN for an empty cell) where every
+    cell is a number or empty, else strings."""
+    present = [c for c in cells if c != ""]
+    if present and len(present) == len(cells) and all(_INTEGER.fullmatch(c) for c in cells):
+        return np.array([int(c) for c in cells], dtype=np.int64)
+    if present and len(present) == len(cells) and all(c in ("true", "false") for c in cells):
+        return np.array([c == "true" for c in cells])
+    try:
+        return np.array([float(c) if c != "" else np.nan for c in cells], dtype=np.float64)
+    except ValueError:
+        return np.array(cells)
+
+
 def _read_csv(path):
-    """A CSV file with a header as a dict of numpy arrays (numbers where a
-    column is all numbers, else strings); '#' lines are skipped."""
+    """A CSV file with a header, after its leading '#' lines: a DataFrame
+    with pandas (its own typing), else a dict of numpy arrays typed by
+    _typed."""
     with open(path, newline="") as f:
-        rows = list(csv.reader(line for line in f if not line.startswith("#")))
+        lines = f.read().splitlines()
+    skip = 0
+    while skip < len(lines) and lines[skip].startswith("#"):
+        skip += 1
+    if _pandas is not None:
+        if skip == len(lines):
+            return _pandas.DataFrame()
+        return _pandas.read_csv(path, skiprows=skip, keep_default_na=False, na_values=[""],
+                                true_values=["true"], false_values=["false"])
+    rows = list(csv.reader(lines[skip:]))
     if not rows:
         return {}
     header, body = rows[0], rows[1:]
-    columns = {}
-    for k, name in enumerate(header):
-        cells = [r[k] if k < len(r) else "" for r in body]
-        try:
-            columns[name] = np.array([float(c) for c in cells])
-        except ValueError:
-            columns[name] = np.array(cells)
-    return columns
+    return {name: _typed([r[k] if k < len(r) else "" for r in body]) for k, name in enumerate(header)}
 
 
-def _table(columns):
-    return _pandas.DataFrame(columns) if _pandas is not None else columns
 
 
 def load_run(run_dir: PathLike) -> dict[str, Any]:
@@ -77,7 +97,7 @@ def load_run(run_dir: PathLike) -> dict[str, Any]:
     out = {"run_dir": str(run), "results": _read_json(results_path)}
     for name in ("timeseries", "settle"):
         if (run / f"{name}.csv").exists():
-            out[name] = _table(_read_csv(run / f"{name}.csv"))
+            out[name] = _read_csv(run / f"{name}.csv")
     for name in ("initial", "final"):
         if (run / f"{name}.grains").exists():
             out[name] = read_grains(run / f"{name}.grains")
@@ -131,4 +151,4 @@ def read_table(path: PathLike) -> Any:
     path = pathlib.Path(path)
     if path.suffix == ".json":
         return _read_json(path)
-    return _table(_read_csv(path))
+    return _read_csv(path)

@@ -12,7 +12,7 @@ mkdir -p "$work/prefix" "$work/elsewhere"
 cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
 prefix=$work/prefix
 [ -x "$prefix/bin/dustsim" ] || { echo "FAIL: no $prefix/bin/dustsim"; exit 1; }
-for f in __init__.py programs.py runs.py _paths.py py.typed _dustsim.pyi; do
+for f in __init__.py programs.py progress.py runs.py _paths.py py.typed _dustsim.pyi; do
   [ -e "$prefix/$python_dir/dustsim/$f" ] || { echo "FAIL: $f not installed"; exit 1; }
 done
 cp "$source/tests/sweep/tiny-study.toml" "$work/elsewhere/study.toml"

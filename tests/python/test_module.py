@@ -135,10 +135,33 @@ def test_collide_and_load():
     check(same, "collide(dict) gives the CLI's outcome and energies, bit for bit")
     check(len(rows) == 11 and rows[-1]["step"] == rows[-1]["total_steps"] == 20000,
           f"progress called at every time-series row ({len(rows)} rows)")
+    check(rows[0]["eta_seconds"] is None and rows[-1]["eta_seconds"] == 0.0
+          and all(b["wall_seconds"] >= a["wall_seconds"] >= 0 for a, b in zip(rows, rows[1:])),
+          "progress rows carry the wall time and the time left")
+    for bad in ({"progress": 5}, {"progress": "bars"}, {"resume": "yes"}):
+        try:
+            dustsim.collide(SMALL, out=WORK / "py-bad", **bad)
+            check(False, f"collide({bad}) raises")
+        except TypeError as e:
+            check("collide(): " + next(iter(bad)) in str(e), f"collide({bad}): TypeError naming the argument: {e}")
+    check(not (WORK / "py-bad").exists(), "a refused argument writes nothing")
+    bar = subprocess.run([sys.executable, "-c",
+                          "import warnings, dustsim; warnings.simplefilter('ignore');"
+                          f"dustsim.collide({SMALL!r}, out={str(WORK / 'py-bar')!r}, progress='bar')"],
+                         capture_output=True, text=True, timeout=300)
+    check(bar.returncode == 0 and ("20000" in bar.stderr or "20.0k" in bar.stderr),
+          f"progress='bar' shows the steps on stderr: {bar.stderr[-200:]!r}")
     run = dustsim.load_run(r["run_dir"])
     ts = run["timeseries"]
     check(len(ts["step"]) == 11 and np.all(np.asarray(ts["step"])[1:] > np.asarray(ts["step"])[:-1]),
           "load_run: the time series, one row per thermo step")
+    check(all(np.asarray(ts[c]).dtype == np.int64 for c in ("step", "contacts", "fragments", "largest_fragment"))
+          and np.asarray(ts["time"]).dtype == np.float64, "load_run: counts as int64, times as float64")
+    from dustsim.runs import _typed  # the reader's typing without pandas
+    typed = [_typed(["1", "-2"]), _typed(["true", "false"]), _typed(["1.5", ""]), _typed(["a", "1"])]
+    check(typed[0].dtype == np.int64 and typed[1].dtype == bool and typed[2].dtype == np.float64
+          and np.isnan(typed[2][1]) and typed[3].dtype.kind == "U",
+          "without pandas: ints, bools, NaN for an empty number, strings otherwise")
     final = run["final"]
     check(final["position"].shape == (300, 3) and final["mass"].shape == (300,), "load_run: the final state's arrays")
     check(sorted(np.unique(final["origin"]).tolist()) == [0, 1], "load_run: grains keep their original cluster")
@@ -288,6 +311,9 @@ def test_read_table():
         check(r["runs"] == len(mine) == 2 and abs(r["sticking_probability"] - sticking) < 1e-12 and
               abs(r["m1_fraction_mean"] - m1) < 1e-9,
               f"table row v = {r['v']:g}, b = {r['b_over_R']:g}: runs, sticking probability, N1/2N of its runs")
+    check(csv_table["averaged_over_b"].dtype == bool and csv_table["runs"].dtype == np.int64
+          and csv_table["b_over_R"].dtype == np.float64 and csv_table["b_over_R"].isna().sum() > 0,
+          "read_table(csv): bools, ints, and NaN for an empty cell (b_over_R on averages)")
     column = list(csv_table["sticking_probability"])
     check(np.allclose(column, [r["sticking_probability"] for r in rows], rtol=1e-9),
           "read_table(csv): the same column as the JSON table")
