@@ -1,5 +1,5 @@
 // The compiled part of the Python module `dustsim` (docs/python.md): the
-// library's configuration loading, growth, collision job and grain-file reader,
+// library's configuration loading, growth, collision job and grain-file reader and writer,
 // each returning JSON text (turned into dicts by dustsim/__init__.py) and numpy
 // arrays. Errors become Python exceptions carrying the CLI's message.
 //
@@ -14,12 +14,17 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <fmt/format.h>
+
+#include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
+#include "core/validate.hpp"
 #include "core/vec3.hpp"
 #include "dustsim/version.hpp"
 #include "experiments/cluster_report.hpp"
@@ -146,6 +151,61 @@ py::tuple grow(const std::optional<std::string>& file, const std::vector<std::st
   return py::make_tuple(cl.json.dump(), grain_arrays(cl.particles));
 }
 
+// An (n, 3) float64 array's rows as vectors; InputError naming `name` for another shape.
+std::vector<Vec3> rows_of(const py::array_t<double, py::array::c_style | py::array::forcecast>& a, std::size_t n,
+                          const char* name) {
+  if (a.ndim() != 2 || a.shape(1) != 3 || static_cast<std::size_t>(a.shape(0)) != n)
+  {
+    std::string shape;
+    for (py::ssize_t d = 0; d < a.ndim(); ++d) shape += (d ? ", " : "") + std::to_string(a.shape(d));
+    throw InputError(name, "an array of shape (" + shape + ")", fmt::format("must have shape ({}, 3), one row per grain", n));
+  }
+  const auto m = a.unchecked<2>();
+  std::vector<Vec3> out(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto k = static_cast<py::ssize_t>(i);
+    out[i] = {m(k, 0), m(k, 1), m(k, 2)};
+  }
+  return out;
+}
+
+// Writes a grain file (docs/collision.md, "Grain files") of n grains from
+// arrays; masses follow from the radii and metadata["density"]. The reader
+// checks the result as it checks every file (finite values, unique ids).
+void write_grains(const std::string& path, const std::string& metadata_json,
+                  const py::array_t<double, py::array::c_style | py::array::forcecast>& position,
+                  const py::array_t<double, py::array::c_style | py::array::forcecast>& velocity,
+                  const py::array_t<double, py::array::c_style | py::array::forcecast>& spin,
+                  const py::array_t<double, py::array::c_style | py::array::forcecast>& radius,
+                  const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& id,
+                  const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& origin) {
+  nlohmann::json meta = nlohmann::json::parse(metadata_json);
+  const auto n = static_cast<std::size_t>(radius.size());
+  if (radius.ndim() != 1) throw InputError("radius", "an array of more than one dimension", "must be one value per grain");
+  const std::vector<Vec3> x = rows_of(position, n, "position"), v = rows_of(velocity, n, "velocity"),
+                          w = rows_of(spin, n, "spin");
+  if (static_cast<std::size_t>(id.size()) != n || static_cast<std::size_t>(origin.size()) != n)
+    throw InputError("id, origin", fmt::format("{} and {} values", id.size(), origin.size()),
+                     fmt::format("must hold one value per grain, {}", n));
+  const double density = meta.at("density").get<double>();
+  Particles p;
+  p.reserve(n);
+  const auto r = radius.unchecked<1>();
+  const auto ids = id.unchecked<1>();
+  const auto from = origin.unchecked<1>();
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto k = static_cast<py::ssize_t>(i);
+    if (!(r(k) > 0)) throw InputError("radius", format_value(r(k)), fmt::format("must be > 0 (grain {})", i));
+    if (ids(k) < 0 || ids(k) > std::numeric_limits<std::uint32_t>::max())
+      throw InputError("id", std::to_string(ids(k)), "must be in [0, 2^32)");
+    if (from(k) < 0 || from(k) > 255) throw InputError("origin", std::to_string(from(k)), "must be in [0, 255]");
+    p.add(x[i], v[i], r(k), density, static_cast<std::uint8_t>(from(k)), w[i]);
+    p.id[i] = static_cast<std::uint32_t>(ids(k));
+  }
+  meta["n"] = n;
+  write_grain_file(path, meta, p);
+}
+
 py::tuple read_grains(const std::string& path) {
   const GrainFile f = read_grain_file(path);
   return py::make_tuple(f.metadata.dump(), grain_arrays(f.particles));
@@ -184,4 +244,6 @@ PYBIND11_MODULE(_dustsim, m) {
   m.def("collide", &collide, py::arg("config_file"), py::arg("overrides"), py::arg("out_dir"), py::arg("resume"),
         py::arg("overwrite"), py::arg("progress"));
   m.def("read_grains", &read_grains, py::arg("path"));
+  m.def("write_grains", &write_grains, py::arg("path"), py::arg("metadata"), py::arg("position"),
+        py::arg("velocity"), py::arg("spin"), py::arg("radius"), py::arg("id"), py::arg("origin"));
 }

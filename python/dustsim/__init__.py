@@ -31,12 +31,12 @@ from . import _dustsim
 from ._dustsim import InputError, SimulationError
 from .programs import executable, sweep, table
 from .progress import Progress, reporter
-from .runs import load_run, load_study, read_grains, read_table
+from .runs import load_run, load_study, read_grains, read_table, write_grains
 
 InputError.__module__ = SimulationError.__module__ = "dustsim"
 __version__ = _dustsim.__version__
 __all__ = ["material", "config", "grow", "collide", "load_run", "load_study", "read_grains", "read_table",
-           "sweep", "table", "executable", "InputError", "SimulationError", "UnsettledWarning"]
+           "write_grains", "sweep", "table", "executable", "InputError", "SimulationError", "UnsettledWarning"]
 
 # A configuration: a TOML file's path, or a dict of sections ({"collision": {"speed": 5}}).
 Config = Union[str, "os.PathLike[str]", dict[str, Any]]
@@ -129,7 +129,8 @@ def grow(n: Optional[int] = None, phi: Optional[float] = None, seed: Optional[in
 
 def collide(config: Optional[Config] = None, out: Optional[Union[str, "os.PathLike[str]"]] = None,
             set: Optional[Overrides] = None, progress: Progress = None, resume: bool = False,
-            overwrite: bool = False) -> dict[str, Any]:
+            overwrite: bool = False, clusters: Optional[tuple[dict[str, Any], dict[str, Any]]] = None
+            ) -> dict[str, Any]:
     """One collision with every output file in the run folder `out` (a new
     temporary folder if None, removed again if the run fails before writing
     anything); returns results.json as a dict, with "run_dir".
@@ -139,7 +140,12 @@ def collide(config: Optional[Config] = None, out: Optional[Union[str, "os.PathLi
     largest_fragment, wall_seconds since the call, eta_seconds: the time
     left at the rate so far, None at the first row); an exception in it
     stops the run (checkpoint written) and reaches the caller. "bar": a
-    progress bar (tqdm's if python3-tqdm is installed, else a line on stderr). resume: continue the run in `out` from its
+    progress bar (tqdm's if python3-tqdm is installed, else a line on stderr).
+    clusters: the two partners as arrays (what grow() or read_grains()
+    return, or any dict write_grains takes) instead of growing them: they are
+    written to temporary grain files given as collision.cluster_a and
+    cluster_b (docs/collision.md), removed after the call; the run folder's
+    initial.grains keeps them as placed. resume: continue the run in `out` from its
     checkpoint, with the folder's own config.toml (config must be None; `set`
     may change only collision.duration, engine.threads and output.* keys).
     overwrite: a folder `out` that holds another run's files is refused
@@ -152,6 +158,9 @@ def collide(config: Optional[Config] = None, out: Optional[Union[str, "os.PathLi
         if not isinstance(flag, bool):
             raise TypeError(f"collide(): {name} must be True or False, not {type(flag).__name__} {flag!r}")
     report = reporter(progress)
+    if clusters is not None and (resume or len(clusters) != 2):
+        raise InputError("clusters: two partners (a, b) for a new run; a resumed run continues from its "
+                         "checkpoint")
     if resume:
         if out is None or config is not None or overwrite:
             raise InputError(f"resume = true: continues the run folder `out` with its own config.toml; "
@@ -163,12 +172,21 @@ def collide(config: Optional[Config] = None, out: Optional[Union[str, "os.PathLi
     if made:
         out = tempfile.mkdtemp(prefix="dustsim-collide-")
     out = os.fspath(out)
+    inputs = tempfile.TemporaryDirectory(prefix="dustsim-clusters-") if clusters is not None else None
     try:
+        if inputs is not None:
+            for name, grains in zip("ab", clusters):
+                path = os.path.join(inputs.name, f"cluster-{name}.grains")
+                write_grains(path, grains)
+                overrides.append(f"collision.cluster_{name}={json.dumps(path)}")
         result = json.loads(_dustsim.collide(file, overrides, out, resume, overwrite, report))
     except BaseException:
         if made and not os.listdir(out):
             os.rmdir(out)
         raise
+    finally:
+        if inputs is not None:
+            inputs.cleanup()
     for w in result.get("warnings", []):
         warnings.warn(w, stacklevel=2)
     if result.get("verdict_warning"):

@@ -8,7 +8,7 @@ import json
 import os
 import pathlib
 import re
-from typing import Any, Union
+from typing import Any, Optional, Union
 
 import numpy as np
 
@@ -60,6 +60,43 @@ def _typed(cells):
         return np.array([float(c) if c != "" else np.nan for c in cells], dtype=np.float64)
     except ValueError:
         return np.array(cells)
+
+
+def write_grains(path: PathLike, grains: dict[str, Any], density: Optional[float] = None, kind: str = "cluster",
+                 metadata: Optional[dict[str, Any]] = None) -> None:
+    """Writes grains as a grain file (docs/collision.md), readable by the
+    command line and by collide(clusters=...).
+
+    grains: a dict with "position" (n, 3) [m] and "radius" (n) [m], and
+    optionally "velocity", "spin" (n, 3), "id", "origin" (n) (zeros and
+    0..n-1 where absent); or what grow() or read_grains() return. density
+    [kg/m^3]: the grains' (their masses follow from it); default: the
+    material's of a grow() result, a read_grains() result's metadata,
+    else from their "mass" if given, else the default material's. kind: "cluster"
+    (a cluster to collide) or "state". metadata: more keys for the file's
+    metadata line."""
+    if density is None:
+        density = (grains.get("material") or grains.get("metadata") or {}).get("density")
+    if "grains" in grains and isinstance(grains["grains"], dict):  # a grow() result
+        grains = grains["grains"]
+    for key in ("position", "radius"):
+        if key not in grains:
+            raise _dustsim.InputError(f"grains: lacks {key!r} (an array per grain); has {sorted(grains)}")
+    radius = np.asarray(grains["radius"], dtype=np.float64)
+    n = len(radius)
+    if density is None:
+        if "mass" in grains and n > 0:
+            density = float(np.asarray(grains["mass"])[0] / (4.0 / 3.0 * np.pi * radius[0] ** 3))
+        else:
+            from . import config
+            density = config()["material"]["density"]
+    meta = {**(metadata or {}), "kind": kind, "density": density}
+    zeros = np.zeros((n, 3))
+    _dustsim.write_grains(os.fspath(path), json.dumps(meta), np.asarray(grains["position"], dtype=np.float64),
+                          np.asarray(grains.get("velocity", zeros), dtype=np.float64),
+                          np.asarray(grains.get("spin", zeros), dtype=np.float64), radius,
+                          np.asarray(grains.get("id", np.arange(n)), dtype=np.int64),
+                          np.asarray(grains.get("origin", np.zeros(n)), dtype=np.int64))
 
 
 def _read_csv(path):

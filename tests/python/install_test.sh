@@ -2,7 +2,7 @@
 # `cmake --install` into a temporary prefix, then, from an unrelated folder
 # and with nothing of the repository on the path: the installed package
 # imports, knows its version from its metadata, runs the installed program,
-# grows and collides clusters, runs a tiny study and builds its outcome
+# grows two clusters as arrays and collides them, runs a tiny study and builds its outcome
 # table; the installed examples' table script runs against it.
 # Usage: install_test.sh BUILD_DIR PYTHON_DIR_IN_PREFIX SOURCE_DIR WORK_DIR
 set -euo pipefail
@@ -39,13 +39,14 @@ check(importlib.metadata.version("dustsim") == dustsim.__version__,
       f"importlib.metadata.version: {importlib.metadata.version('dustsim')}")
 check(os.path.samefile(dustsim.executable(), os.path.join(prefix, "bin", "dustsim")),
       f"executable() is the installed program ({dustsim.executable()})")
-a = dustsim.grow(n=60, phi=0.15, seed=1)
-check(a["positions"].shape == (60, 3), "grow: a cluster as arrays")
+a, b = dustsim.grow(n=60, phi=0.15, seed=1), dustsim.grow(n=60, phi=0.15, seed=2)
+check(a["positions"].shape == (60, 3), "grow: two clusters as arrays")
 with warnings.catch_warnings():
     warnings.simplefilter("ignore", dustsim.UnsettledWarning)
-    r = dustsim.collide({"collision": {"grains": 60, "filling_factor": 0.15, "duration": 1e-7},
-                         "output": {"pictures": False}}, out="run")
-check(r["steps"] == 2000 and os.path.exists("run/results.json"), "collide: a run folder here")
+    r = dustsim.collide({"collision": {"duration": 1e-7}, "output": {"pictures": False}}, out="run",
+                        clusters=(a, b))
+check(r["steps"] == 2000 and r["grains"] == 120 and os.path.exists("run/results.json"),
+      "collide: the two arrays collided, the run folder here")
 summary = dustsim.sweep("study.toml", out="study", parallel=2)
 check(summary["failed"] == 0 and summary["ran"] == summary["jobs"], f"sweep: {summary}")
 table = dustsim.table("study")

@@ -168,6 +168,31 @@ def test_collide_and_load():
     check(final["metadata"]["kind"] == "state" and final["metadata"]["step"] == 20000, "load_run: state metadata")
 
 
+def test_write_grains_and_clusters():
+    a, b = dustsim.grow(n=100, phi=0.15, seed=1), dustsim.grow(n=100, phi=0.15, seed=2)
+    dustsim.write_grains(WORK / "a.grains", a)
+    back = dustsim.read_grains(WORK / "a.grains")
+    check(np.array_equal(back["position"], a["positions"]) and np.array_equal(back["radius"], a["radii"])
+          and back["metadata"]["kind"] == "cluster" and back["metadata"]["density"] == 2000.0,
+          "write_grains: a grown cluster reads back bit for bit, with its material's density")
+    cli("grow", "--n", "100", "--phi", "0.15", "--seed", "2", "--out", str(WORK / "b-cli.grains"))
+    cli("grow", "--n", "100", "--phi", "0.15", "--seed", "1", "--out", str(WORK / "a-cli.grains"))
+    tiny = {"collision": {"duration": 4e-7, "speed": 20.0}, "output": {"pictures": False, "dumps": False}}
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", dustsim.UnsettledWarning)
+        arrays = dustsim.collide(tiny, clusters=(a, b))
+        files = dustsim.collide(tiny, set={"collision": {"cluster_a": str(WORK / "a-cli.grains"),
+                                                         "cluster_b": str(WORK / "b-cli.grains")}})
+    check(all(arrays[k] == files[k] for k in ("n1", "n2", "contacts", "fragment_sizes", "energies")),
+          "collide(clusters=(a, b)) from arrays is the collision of the CLI's cluster files, bit for bit")
+    try:
+        dustsim.write_grains(WORK / "bad.grains", {"position": np.zeros((3, 2)), "radius": [1e-6] * 3})
+        check(False, "write_grains with (3, 2) positions raises")
+    except dustsim.InputError as e:
+        check("position" in str(e) and "(3, 3)" in str(e), f"write_grains names the bad array: {e}")
+    check(not (WORK / "bad.grains").exists(), "a refused write_grains writes nothing")
+
+
 def test_gil_released():
     ticks = []
     stop = threading.Event()
@@ -332,7 +357,8 @@ def test_examples():
               f"examples/python/{pathlib.Path(args[0]).name} runs and plots ({done.stderr.strip()[-300:]})")
 
 
-for test in (test_material, test_grow, test_errors, test_collide_and_load, test_gil_released,
+for test in (test_material, test_grow, test_errors, test_collide_and_load, test_write_grains_and_clusters,
+             test_gil_released,
              test_interrupt_and_resume, test_run_folder, test_load_study, test_read_table, test_examples):
     print(f"-- {test.__name__}")
     test()
