@@ -157,8 +157,9 @@ std::vector<Vec3> rows_of(const py::array_t<double, py::array::c_style | py::arr
   if (a.ndim() != 2 || a.shape(1) != 3 || static_cast<std::size_t>(a.shape(0)) != n)
   {
     std::string shape;
-    for (py::ssize_t d = 0; d < a.ndim(); ++d) shape += (d ? ", " : "") + std::to_string(a.shape(d));
-    throw InputError(name, "an array of shape (" + shape + ")", fmt::format("must have shape ({}, 3), one row per grain", n));
+    for (py::ssize_t d = 0; d < a.ndim(); ++d) shape += fmt::format("{}{}", d ? ", " : "", a.shape(d));
+    throw InputError(name, fmt::format("an array of shape ({})", shape),
+                     fmt::format("must have shape ({}, 3), one row per grain", n));
   }
   const auto m = a.unchecked<2>();
   std::vector<Vec3> out(n);

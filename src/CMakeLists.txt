@@ -21,7 +21,7 @@ set(analysis_SOURCES
   analysis/filling_factor.cpp analysis/fragments.cpp analysis/radial_profile.cpp analysis/settle.cpp
   analysis/outcome.cpp analysis/aggregate_shape.cpp)
 set(io_SOURCES
-  io/strict_table.cpp io/config.cpp io/config_keys.cpp io/json_report.cpp io/atomic_file.cpp io/grain_file.cpp
+  io/strict_table.cpp io/config.cpp io/config_keys.cpp io/json_report.cpp io/atomic_file.cpp io/grain_file.cpp io/lammps_dump.cpp
   io/checkpoint.cpp io/snapshot_writers.cpp io/pictures.cpp)
 set(generate_SOURCES
   generate/cluster_growth.cpp generate/grown_particles.cpp generate/collision_setup.cpp generate/ballistic.cpp generate/particle_cluster.cpp

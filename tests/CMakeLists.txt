@@ -22,6 +22,7 @@ add_executable(dustsim_tests
   unit/test_cluster_kinds.cpp
   unit/test_grain_file.cpp
   unit/test_snapshot_writers.cpp
+  unit/test_lammps_dump.cpp
   unit/test_checkpoint_guards.cpp
   unit/test_study.cpp
   unit/test_report.cpp

@@ -207,6 +207,7 @@ void write_final_files(const std::string& dir, const Config& config, const Simul
   write_grain_file(path_in(dir, "final.grains"), state_file_metadata(sim, config.material), sim.particles());
   write_snapshot_files(dir, fmt::format("snapshot-{:09d}", sim.steps()), sim.particles(), sim.box(), sim.steps(),
                        sim.time(), config.output, config.material, outcome);
+  if (config.output.dumps && !config.output.snapshot_times.empty()) write_trajectory_dump(dir);
   if (!config.output.pictures) return;
   const int size = static_cast<int>(config.output.image_size);
   const std::vector<unsigned char> frame = picture_frame(config.output, outcome);

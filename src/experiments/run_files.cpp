@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <stdexcept>
 #include <unordered_map>
@@ -13,6 +14,7 @@
 #include "core/error.hpp"
 #include "core/sphere.hpp"
 #include "engine/spatial_order.hpp"
+#include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
 #include "io/grain_file.hpp"
 #include "io/json_report.hpp"
@@ -120,6 +122,22 @@ void write_snapshot_files(const std::string& dir, const std::string& stem, const
                      picture_frame(output, outcome)};
     render_by_origin(path_in(dir, stem + ".png"), p, box, spec);
   }
+}
+
+void write_trajectory_dump(const std::string& dir) {
+  std::vector<std::string> frames;  // snapshot-<9-digit step>.dump: by name is by step
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name.starts_with("snapshot-") && name.ends_with(".dump")) frames.push_back(name);
+  }
+  std::sort(frames.begin(), frames.end());
+  write_file_atomically(path_in(dir, "trajectory.dump"), [&](std::ostream& out) {
+    for (const std::string& name : frames) {
+      std::ifstream in(path_in(dir, name), std::ios::binary);
+      if (!in) throw std::runtime_error("cannot read " + path_in(dir, name));
+      out << in.rdbuf();
+    }
+  });
 }
 
 EscapedGrains::EscapedGrains(const std::string& path, bool resume, const Particles& in_run) : path_(path) {

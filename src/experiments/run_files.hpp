@@ -53,6 +53,13 @@ void write_snapshot_files(const std::string& dir, const std::string& stem, const
                           std::uint64_t step, double time, const OutputSpec& output, const Material& material,
                           const CollisionOutcome& outcome);
 
+// trajectory.dump: every snapshot-<step>.dump of the run folder, in step
+// order, as one multi-frame LAMMPS dump (OVITO and ASE read it as a
+// trajectory; `dustsim analyze --frame K` reads one frame). Written at the
+// end of a run that took snapshots at output.snapshot_times, from the
+// files themselves, so a resumed run's frames are each in it once.
+void write_trajectory_dump(const std::string& dir);
+
 // What a run needs besides the grains to go on after a restart.
 struct RunContext {
   double initial_energy = 0.0;

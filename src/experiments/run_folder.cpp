@@ -16,10 +16,10 @@ namespace dustsim {
 namespace fs = std::filesystem;
 
 bool is_run_file(const std::string& name) {
-  static constexpr std::array<std::string_view, 13> kNames = {
+  static constexpr std::array<std::string_view, 14> kNames = {
       "results.json", "config.toml",    "checkpoint.bin", "timeseries.csv", "settle.csv",
       "initial.grains", "final.grains", "escaped.grains", "initial.png",    "final.png",
-      "final-filling.png", "filling.png", "error.txt"};
+      "final-filling.png", "filling.png", "error.txt",    "trajectory.dump"};
   const std::string_view n(name);
   if (std::find(kNames.begin(), kNames.end(), n) != kNames.end()) return true;
   // snapshot-<step>.dump / .xyz / .png

@@ -154,6 +154,36 @@ def check_run(dustsim, work, boundary):
     print(f"{boundary}: {meta['n']} grains at t = {meta['time']:.3g} s read back by ASE {ase.__version__}")
 
 
+def check_trajectory(dustsim, work):
+    """With snapshot times, trajectory.dump holds every snapshot as one
+    frame, in step order: ASE reads each frame as the snapshot's own dump,
+    and `dustsim analyze --frame` gives each frame's outcome as the
+    snapshot's grain state would (the last frame: final.grains')."""
+    run = os.path.join(work, "trajectory")
+    subprocess.run([dustsim, "collide", *RUN, "--set", "output.snapshot_times=[5e-8, 1e-7]", "--out", run],
+                   check=True, stdout=subprocess.DEVNULL)
+    path = os.path.join(run, "trajectory.dump")
+    frames = ase.io.read(path, index=":", format="lammps-dump-text", units="si")
+    steps = [1000, 2000, 4000]  # 5e-8, 1e-7 and the end, 2e-7 s, at 5e-11 s
+    check_equal(f"{path}: frames", len(frames), len(steps))
+    for atoms, step in zip(frames, steps):
+        alone = ase.io.read(snapshot(run, step, "dump"), format="lammps-dump-text", units="si")
+        check_equal(f"{path}: frame at step {step}: positions", atoms.positions, alone.positions)
+        check_equal(f"{path}: frame at step {step}: velocities", atoms.get_velocities(), alone.get_velocities())
+    meta, grains = read_grains(os.path.join(run, "final.grains"))
+    check_dump(snapshot(run, meta["step"], "dump"), meta, grains)
+
+    def analysis(*args):
+        done = subprocess.run([dustsim, "analyze", *args, "--json"], check=True, capture_output=True, text=True)
+        return json.loads(done.stdout)
+    last, final = analysis(path), analysis(os.path.join(run, "final.grains"))
+    for key in ("n1", "n2", "contacts", "fragment_sizes"):
+        check_equal(f"analyze {path} (last frame): {key}", last[key], final[key])
+    first = analysis(path, "--frame", "0")
+    check_equal(f"analyze {path} --frame 0: step", first["step"], steps[0])
+    print(f"trajectory: {len(frames)} frames read back by ASE; the last frame analysed as final.grains is")
+
+
 def main():
     if len(sys.argv) != 3:
         sys.exit(__doc__)
@@ -162,6 +192,7 @@ def main():
     os.makedirs(work)
     for boundary in ("periodic", "open"):
         check_run(dustsim, work, boundary)
+    check_trajectory(dustsim, work)
 
 
 if __name__ == "__main__":
