@@ -8,10 +8,10 @@ cd "$(dirname "$0")/.."
 seconds="${1:-20}"
 scripts/setup.sh
 cmake --preset asan
-cmake --build --preset asan --target fuzz_config fuzz_grain_file fuzz_checkpoint
+cmake --build --preset asan --target fuzz_config fuzz_grain_file fuzz_checkpoint fuzz_lammps_dump
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
-for target in config grain_file checkpoint; do
+for target in config grain_file checkpoint lammps_dump; do
   mkdir -p "$scratch/$target"
   echo "fuzzing $target for $seconds s"
   status=0

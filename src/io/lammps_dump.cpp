@@ -62,22 +62,41 @@ bool is_lammps_dump_path(const std::string& path) {
   return ends(".dump") || ends(".lammpstrj");
 }
 
+namespace {
+
+std::size_t frames_in(std::istream& in) {
+  std::size_t count = 0;
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("ITEM: TIMESTEP", 0) == 0) ++count;
+  return count;
+}
+
+}  // namespace
+
 DumpFrames count_dump_frames(const std::string& path) {
   std::ifstream in = open(path);
-  DumpFrames out;
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("ITEM: TIMESTEP", 0) == 0) ++out.count;
-  return out;
+  return {frames_in(in)};
 }
 
 GrainFile read_lammps_dump(const std::string& path, long frame, double density) {
-  const std::size_t frames = count_dump_frames(path).count;
+  std::ifstream file = open(path);
+  std::ostringstream text;
+  text << file.rdbuf();
+  return parse_lammps_dump(text.str(), path, frame, density);
+}
+
+GrainFile parse_lammps_dump(const std::string& text, const std::string& path, long frame, double density) {
+  std::size_t frames = 0;
+  {
+    std::istringstream scan(text);
+    frames = frames_in(scan);
+  }
   if (frames == 0) fail(path, 1, "no 'ITEM: TIMESTEP' line: not a LAMMPS text dump");
   const long wanted = frame < 0 ? static_cast<long>(frames) + frame : frame;
   if (wanted < 0 || wanted >= static_cast<long>(frames))
     throw InputError("--frame", std::to_string(frame),
                      fmt::format("must be in [0, {}) or [-{}, -1]: {} holds {} frames", frames, frames, path, frames));
-  std::ifstream in = open(path);
+  std::istringstream in(text);
   std::string line;
   std::size_t no = 0;
   for (long seen = -1; seen < wanted;) {  // to the wanted frame's TIMESTEP line

@@ -27,6 +27,8 @@ DumpFrames count_dump_frames(const std::string& path);
 // every grain has its own mass), "box", "periodic", "step", "frame" and
 // "frames". Throws InputError naming the file, the line and the problem.
 GrainFile read_lammps_dump(const std::string& path, long frame, double density);
+// The same from a dump's text; `path` names it in errors.
+GrainFile parse_lammps_dump(const std::string& text, const std::string& path, long frame, double density);
 
 // True for a path that names a LAMMPS dump (*.dump, *.lammpstrj).
 bool is_lammps_dump_path(const std::string& path);
