@@ -145,8 +145,9 @@ GrainFile parse_lammps_dump(const std::string& text, const std::string& path, lo
     if (!c) fail(path, no, "the columns lack positions (xu yu zu, or x y z)");
     pos[k] = *c;
   }
-  const auto id = find("id"), radius = find("radius"), mass = find("mass"), cluster = find("cluster"),
-             type = find("type");
+  // The original cluster: dustsim's column, or LAMMPS's per-atom integer property i_cluster.
+  const auto id = find("id"), radius = find("radius"), mass = find("mass"),
+             cluster = find("cluster") ? find("cluster") : find("i_cluster"), type = find("type");
   if (!id) fail(path, no, "the columns lack 'id'");
   if (!radius) fail(path, no, "the columns lack 'radius'");
   const std::array<std::optional<std::size_t>, 3> vel{find("vx"), find("vy"), find("vz")},

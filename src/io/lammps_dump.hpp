@@ -5,7 +5,8 @@
 //
 // Columns by name, in any order: id; xu yu zu, or x y z; radius (required);
 // vx vy vz, omegax omegay omegaz (zero where absent); mass (else the
-// density given); cluster (the grain's original cluster), else type - 1.
+// density given); cluster or i_cluster (the grain's original cluster, a
+// LAMMPS per-atom integer property), else type - 1.
 // The box must be cubic (dustsim's boxes are); its lower corner becomes the
 // origin. Boundary flags pp give a periodic box, anything else an open one.
 #include <cstddef>

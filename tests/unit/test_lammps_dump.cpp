@@ -96,6 +96,11 @@ TEST(LammpsDump, LammpsColumnsInAnyOrderWithoutMass) {
   EXPECT_EQ(f.particles.id[1], 1u);
   EXPECT_NEAR(f.particles.mass[0], 2000.0 * 4.0 / 3.0 * std::numbers::pi * std::pow(7.6e-7, 3), 1e-27);
   EXPECT_DOUBLE_EQ(f.particles.velocity[0].x, 0.0);
+  // LAMMPS's per-atom integer property i_cluster names the original cluster, before type.
+  write_text(dir / "i.dump",
+             "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS ff ff ff\n0 1e-4\n0 1e-4\n0 1e-4\n"
+             "ITEM: ATOMS id type x y z radius i_cluster\n1 1 0 0 0 7.6e-7 3\n");
+  EXPECT_EQ(read_lammps_dump(dir / "i.dump", 0, 2000.0).particles.origin[0], 3);
 }
 
 TEST(LammpsDump, MalformedDumpsAreErrorsNamingTheLine) {
