@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <string_view>
 
 #include "core/error.hpp"
 
@@ -24,11 +25,10 @@ long long integer_value(const std::string& key, const toml::node& n) {
     const double d = *n.value<double>();
     if (std::isfinite(d) && d == std::floor(d) && std::abs(d) < 0x1p63) return static_cast<long long>(d);
     out_of_range = std::isfinite(d) && d == std::floor(d);
-  } else if (n.is_string()) {
-    const std::string s = *n.value<std::string>();
-    const std::size_t digits_from = !s.empty() && (s[0] == '-' || s[0] == '+') ? 1 : 0;
-    out_of_range = s.size() > digits_from &&
-                   std::all_of(s.begin() + static_cast<long>(digits_from), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+  } else if (const toml::value<std::string>* text = n.as_string()) {
+    const std::string_view s = text->get();
+    const std::string_view digits = s.substr(!s.empty() && (s[0] == '-' || s[0] == '+') ? 1 : 0);
+    out_of_range = !digits.empty() && std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; });
   }
   if (out_of_range)
     throw InputError(key, describe_node(n),
