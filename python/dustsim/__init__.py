@@ -29,14 +29,14 @@ from typing import Any, Optional, Union
 
 from . import _dustsim
 from ._dustsim import InputError, SimulationError
-from .programs import executable, sweep, table
+from .programs import analyze, executable, sweep, table
 from .progress import Progress, reporter
 from .runs import load_run, load_study, read_grains, read_table, write_grains
 
 InputError.__module__ = SimulationError.__module__ = "dustsim"
 __version__ = _dustsim.__version__
 __all__ = ["material", "config", "grow", "collide", "load_run", "load_study", "read_grains", "read_table",
-           "write_grains", "sweep", "table", "executable", "InputError", "SimulationError", "UnsettledWarning"]
+           "write_grains", "sweep", "analyze", "table", "executable", "InputError", "SimulationError", "UnsettledWarning"]
 
 # A configuration: a TOML file's path, or a dict of sections ({"collision": {"speed": 5}}).
 Config = Union[str, "os.PathLike[str]", dict[str, Any]]

@@ -1,5 +1,6 @@
 """What the package does by running the dustsim program itself: studies
-(`dustsim sweep`) and outcome tables (`dustsim table`), docs/python.md."""
+(`dustsim sweep`), outcome tables (`dustsim table`) and the analysis of a
+saved state (`dustsim analyze`), docs/python.md."""
 from __future__ import annotations
 
 import os
@@ -75,3 +76,25 @@ def table(study_dir: PathLike, out: Optional[PathLike] = None, format: str = "js
         args.append("--skip-damaged")
     _run(args)
     return read_table(target)
+
+
+def analyze(state: PathLike, frame: Optional[int] = None, out: Optional[PathLike] = None,
+            set: Optional[list[str]] = None) -> dict[str, Any]:
+    """The outcome analysis of a saved state, as `dustsim analyze --json`
+    gives it: a grain file (a run's final.grains) or a LAMMPS text dump
+    (dustsim's snapshots, trajectory.dump, LAMMPS's own `dump custom`), of
+    which `frame` picks one (0-based; default the last). out: also write
+    analysis.json, a dump and pictures there. set: "key=value" overrides
+    (the material and time step, for a dump without masses)."""
+    import json
+    args = ["analyze", os.fspath(state), "--json"]
+    if frame is not None:
+        if isinstance(frame, bool) or not isinstance(frame, int):
+            raise TypeError(f"analyze(): frame must be an int or None, not {type(frame).__name__} {frame!r}")
+        args += ["--frame", str(frame)]
+    if out is not None:
+        args += ["--out", os.fspath(out)]
+    for override in set or []:
+        args += ["--set", override]
+    return json.loads(_run(args).stdout)
+

@@ -127,6 +127,9 @@ def test_collide_and_load():
           f"the CLI warns of the unsettled verdict: {shown.stderr!r}")
     ref = json.loads((WORK / "cli" / "results.json").read_text())
     check(ref["verdict_warning"] == r["verdict_warning"], "results.json carries the warning")
+    again = dustsim.analyze(WORK / "py" / "final.grains")
+    check(all(again[k] == r[k] for k in ("n1", "n2", "contacts", "fragment_sizes")),
+          "analyze(final.grains) gives the run's own outcome")
     # A short run needs no settle key: the default window longer than the run is no error.
     short = dustsim.collide({**SMALL, "run": {}}, out=WORK / "py-short")
     check(short["settle"]["window"] == 1e-5 and short["end_reason"] == "t_end" and not short["settled"],
