@@ -24,7 +24,8 @@ void register_vfrag(CLI::App& app) {
   cmd->callback([opts] {
     install_interrupt_handlers();  // the two-grain loops poll it
     const Config c = load(opts->common);
-    const FragmentationVelocity v = find_fragmentation_velocity(c.material, c.model, opts->tolerance, c.run.allow_long_run);
+    const FragmentationVelocity v =
+        find_fragmentation_velocity(c.material, c.model, opts->tolerance, c.run.allow_long_run);
     if (opts->common.json) {
       nlohmann::json j = to_json(v);
       j["material"] = section_json(c, "material");

@@ -182,7 +182,8 @@ void write_grains(const std::string& path, const std::string& metadata_json,
                   const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& origin) {
   nlohmann::json meta = nlohmann::json::parse(metadata_json);
   const auto n = static_cast<std::size_t>(radius.size());
-  if (radius.ndim() != 1) throw InputError("radius", "an array of more than one dimension", "must be one value per grain");
+  if (radius.ndim() != 1)
+    throw InputError("radius", "an array of more than one dimension", "must be one value per grain");
   const std::vector<Vec3> x = rows_of(position, n, "position"), v = rows_of(velocity, n, "velocity"),
                           w = rows_of(spin, n, "spin");
   if (static_cast<std::size_t>(id.size()) != n || static_cast<std::size_t>(origin.size()) != n)

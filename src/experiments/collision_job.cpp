@@ -74,7 +74,8 @@ SettleSettings settle_settings(const Config& config) {
   s.window = settle_window(config.run);
   s.contact_change = config.run.settle_contact_change;
   s.internal_energy = config.run.settle_internal_energy;
-  const FragmentationVelocity vfrag = find_fragmentation_velocity(config.material, config.model, 1e-4, config.run.allow_long_run);
+  const FragmentationVelocity vfrag =
+      find_fragmentation_velocity(config.material, config.model, 1e-4, config.run.allow_long_run);
   s.event_energy = std::min(derive(config.material).rolling_energy, vfrag.break_energy);
   s.margin = 2.0 * config.material.grain_radius;
   s.periodic = config.collision.boundary == "periodic";

@@ -154,7 +154,8 @@ void check_settle_window(const Config& c) {
   if (settle_window(c.run) < 10.0 * contact)
     throw InputError("run.settle_window", format_value(c.run.settle_window),
                      fmt::format("{}must be at least ten contact times, {:.3g} s at {:g} m/s",
-                                 c.run.settle_window > 0 ? "" : fmt::format("(the default, {} s) ", kDefaultSettleWindow),
+                                 c.run.settle_window > 0 ? ""
+                                                         : fmt::format("(the default, {} s) ", kDefaultSettleWindow),
                                  10.0 * contact, std::max(c.collision.speed, 1.0)));
   if (c.run.stop_when_settled && c.run.settle_window > 0 && c.run.settle_window > c.collision.duration)
     throw InputError("run.settle_window", format_value(c.run.settle_window),

@@ -42,7 +42,8 @@ double number(const std::string& text, const std::string& path, std::size_t no, 
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != text.size() || !std::isfinite(v)) fail(path, no, fmt::format("{} '{}' is not a finite number", what, text));
+  if (used != text.size() || !std::isfinite(v))
+    fail(path, no, fmt::format("{} '{}' is not a finite number", what, text));
   return v;
 }
 

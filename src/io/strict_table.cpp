@@ -28,7 +28,8 @@ long long integer_value(const std::string& key, const toml::node& n) {
   } else if (const toml::value<std::string>* text = n.as_string()) {
     const std::string_view s = text->get();
     const std::string_view digits = s.substr(!s.empty() && (s[0] == '-' || s[0] == '+') ? 1 : 0);
-    out_of_range = !digits.empty() && std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; });
+    out_of_range =
+        !digits.empty() && std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; });
   }
   if (out_of_range)
     throw InputError(key, describe_node(n),
