@@ -219,6 +219,7 @@ OutcomeRow row_of_b(const std::vector<const RunOutcome*>& runs, const SizeBins& 
   row.radius_a = mean_of(runs, [](const RunOutcome& r) { return r.radius_a; });
   row.radius_b = mean_of(runs, [](const RunOutcome& r) { return r.radius_b; });
   row.sticking_probability = mean_of(runs, [](const RunOutcome& r) { return r.sticking ? 1.0 : 0.0; });
+  row.sticking_interval = wilson_interval(row.sticking_probability, static_cast<double>(runs.size()));
   row.no_contact_probability = mean_of(runs, [](const RunOutcome& r) { return r.no_contact ? 1.0 : 0.0; });
   row.settled_fraction = mean_of(runs, [](const RunOutcome& r) { return r.settled ? 1.0 : 0.0; });
   row.unsettled_runs = static_cast<std::size_t>(
@@ -309,6 +310,14 @@ using PartnersV = std::pair<Partners, double>;
 
 }  // namespace
 
+Interval wilson_interval(double p, double n) {
+  constexpr double z = 1.959963984540054;  // the normal distribution's 97.5 % quantile
+  const double z2n = z * z / n;
+  const double centre = (p + z2n / 2.0) / (1.0 + z2n);
+  const double half = z / (1.0 + z2n) * std::sqrt(p * (1.0 - p) / n + z2n / (4.0 * n));
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
 OutcomeRow average_over_b(const std::vector<OutcomeRow>& rows, const SizeBins& bins) {
   OutcomeRow avg;
   avg.partners = rows.front().partners;
@@ -331,6 +340,10 @@ OutcomeRow average_over_b(const std::vector<OutcomeRow>& rows, const SizeBins& b
   std::vector<const OutcomeRow*> all;
   for (const OutcomeRow& r : rows) all.push_back(&r);
   avg.sticking_probability = weighted_mean_of(rows, w, [](const OutcomeRow& r) { return r.sticking_probability; });
+  // The weighted mean of independent proportions: Kish's effective number of runs.
+  double sum_w2_over_n = 0.0;
+  for (std::size_t k = 0; k < rows.size(); ++k) sum_w2_over_n += w[k] * w[k] / static_cast<double>(rows[k].runs);
+  avg.sticking_interval = wilson_interval(avg.sticking_probability, 1.0 / sum_w2_over_n);
   avg.no_contact_probability =
       weighted_mean_of(rows, w, [](const OutcomeRow& r) { return r.no_contact_probability; });
   avg.settled_fraction = weighted_mean_of(rows, w, [](const OutcomeRow& r) { return r.settled_fraction; });

@@ -34,6 +34,18 @@ struct Partners {
   auto operator<=>(const Partners&) const = default;
 };
 
+// A 95 % confidence interval of a probability.
+struct Interval {
+  double low = 0.0, high = 1.0;
+};
+
+// The Wilson score interval (Wilson 1927) of a proportion p observed over n
+// trials, at z = 1.96 (95 %): (p + z^2/2n -+ z sqrt(p(1-p)/n + z^2/4n^2)) /
+// (1 + z^2/n). Unlike p -+ z sqrt(p(1-p)/n) it stays inside [0, 1] and is not
+// empty at p = 0 or 1: one run that sticks gives [0.207, 1]. n may be an
+// effective count (the average over b: Kish's 1 / sum w_i^2 / n_i).
+Interval wilson_interval(double p, double n);
+
 // Mean and sample standard deviation (n - 1; 0 for one run) over runs.
 struct MeanStdev {
   double mean = 0.0, stdev = 0.0;
@@ -51,6 +63,7 @@ struct OutcomeRow {
   double filling_factor_a = 0.0, filling_factor_b = 0.0;  // the partners' initial mean local filling factors
   double radius_a = 0.0, radius_b = 0.0;                  // the partners' initial bounding radii [m]
   double sticking_probability = 0.0;    // fraction of runs with outcome "sticking" (X > 0.15)
+  Interval sticking_interval;           // its 95 % Wilson interval over the row's runs
   double no_contact_probability = 0.0;  // fraction of runs with outcome "no contact" (the clusters never touched)
   // Fraction of runs whose outcome settled before the run ended (results.json
   // `settled`); below 1, some verdicts behind the row may still change.

@@ -43,6 +43,14 @@ def mean(x):
     return sum(x) / len(x)
 
 
+def wilson(p, n, z=1.959963984540054):
+    """The 95 % Wilson score interval of a proportion p over n trials."""
+    z2n = z * z / n
+    centre = (p + z2n / 2) / (1 + z2n)
+    half = z / (1 + z2n) * math.sqrt(p * (1 - p) / n + z2n / (4 * n))
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
 def sd(x):
     return statistics.stdev(x) if len(x) > 1 else 0.0
 
@@ -122,6 +130,8 @@ def expected_b_row(runs):
         "sticking_probability": mean([r["sticking"] for r in runs]),
         "settled_fraction": mean([r["settled"] for r in runs]),
         "all_settled": all(r["settled"] == 1.0 for r in runs),
+        "sticking_probability_low": wilson(mean([r["sticking"] for r in runs]), len(runs))[0],
+        "sticking_probability_high": wilson(mean([r["sticking"] for r in runs]), len(runs))[1],
         "m1_fraction_mean": mean([r["m1"] for r in runs]), "m1_fraction_std": sd([r["m1"] for r in runs]),
         "m2_fraction_mean": mean([r["m2"] for r in runs]), "m2_fraction_std": sd([r["m2"] for r in runs]),
         "largest_over_larger_mean": mean([r["over_larger"] for r in runs]),
@@ -167,6 +177,10 @@ def expected_average(rows_by_b):
     avg = {"runs": sum(r["runs"] for r in rows),
            "sticking_probability": sum(wi * r["sticking_probability"] for wi, r in zip(w, rows)),
            "settled_fraction": sum(wi * r["settled_fraction"] for wi, r in zip(w, rows)),
+           "sticking_probability_low": wilson(sum(wi * r["sticking_probability"] for wi, r in zip(w, rows)),
+                                              1 / sum(wi * wi / r["runs"] for wi, r in zip(w, rows)))[0],
+           "sticking_probability_high": wilson(sum(wi * r["sticking_probability"] for wi, r in zip(w, rows)),
+                                               1 / sum(wi * wi / r["runs"] for wi, r in zip(w, rows)))[1],
            "all_settled": all(r["all_settled"] for r in rows),
            "mass_fraction": [sum(wi * r["mass_fraction"][k] for wi, r in zip(w, rows))
                              for k in range(len(rows[0]["mass_fraction"]))],

@@ -211,6 +211,32 @@ TEST(OutcomeTable, GrowthEfficiencyIsOverEveryRunRemnantOrNot) {
   EXPECT_NEAR(row["largest_over_larger_std"].get<double>(), sample_sd({1.5, 1.2, 0.1}), 1e-12);
 }
 
+// The Wilson score interval against its published values (5 of 10: [0.2366,
+// 0.7634]; 0 of 10: [0, 0.2775]; 1 of 1: [0.2065, 1]), and on the rows: over
+// a row's runs, and on the average over b over Kish's effective count.
+TEST(OutcomeTable, TheStickingProbabilityHasItsWilsonInterval) {
+  EXPECT_NEAR(wilson_interval(0.5, 10).low, 0.2366, 5e-5);
+  EXPECT_NEAR(wilson_interval(0.5, 10).high, 0.7634, 5e-5);
+  EXPECT_EQ(wilson_interval(0.0, 10).low, 0.0);
+  EXPECT_NEAR(wilson_interval(0.0, 10).high, 0.2775, 5e-5);
+  EXPECT_NEAR(wilson_interval(1.0, 1).low, 0.2065, 5e-5);
+  EXPECT_EQ(wilson_interval(1.0, 1).high, 1.0);
+  std::vector<SyntheticRun> runs = three_seeds(0.2);  // two of three stick
+  runs.push_back({100, 100, 5.0, 0.5, 1, {190, 10}, Large{{100, 90}}});
+  runs.push_back({100, 100, 5.0, 0.8, 1, {100, 100}, Large{{100, 0}}});
+  const OutcomeTable t = outcome_table(study_of(runs), "synthetic");
+  const Interval r2 = row_at(t, 0.2).sticking_interval, expected = wilson_interval(2.0 / 3.0, 3);
+  EXPECT_DOUBLE_EQ(r2.low, expected.low);
+  EXPECT_DOUBLE_EQ(r2.high, expected.high);
+  // Weights 0.1, 0.5, 0.4 over 3, 1 and 1 runs: n_eff = 1 / (0.01/3 + 0.25 + 0.16).
+  const OutcomeRow& avg = average_row(t);
+  const Interval a = wilson_interval(avg.sticking_probability, 1.0 / (0.01 / 3.0 + 0.25 + 0.16));
+  EXPECT_NEAR(avg.sticking_interval.low, a.low, 1e-12);
+  EXPECT_NEAR(avg.sticking_interval.high, a.high, 1e-12);
+  EXPECT_LT(avg.sticking_interval.low, avg.sticking_probability);
+  EXPECT_GT(avg.sticking_interval.high, avg.sticking_probability);
+}
+
 // A row says how many of its verdicts settled: the fraction, area-weighted
 // on the average over b, and a flag that is false as soon as one did not.
 TEST(OutcomeTable, RowsSayWhetherTheirVerdictsSettled) {
