@@ -30,6 +30,14 @@ std::string exact_text(const KeyValue& v) {
   return key_value_text(v);
 }
 
+// A key's value as the record keeps it: the value the run uses, so that
+// run.settle_window = 0 (the default, 1e-5 s) and an explicit 1e-5 (what
+// records written before the default was 0 hold) are the same run.
+std::string recorded_text(const ConfigKey& k, const Config& c) {
+  if (k.key == "run.settle_window") return exact_text(KeyValue(settle_window(c.run)));
+  return exact_text(k.get(c));
+}
+
 }  // namespace
 
 bool determines_trajectory(const std::string& key) {
@@ -41,7 +49,7 @@ bool determines_trajectory(const std::string& key) {
 std::map<std::string, std::string> trajectory_keys(const Config& c) {
   std::map<std::string, std::string> out;
   for (const ConfigKey& k : config_keys())
-    if (determines_trajectory(k.key)) out[k.key] = exact_text(k.get(c));
+    if (determines_trajectory(k.key)) out[k.key] = recorded_text(k, c);
   return out;
 }
 
@@ -78,7 +86,7 @@ std::vector<std::string> trajectory_differences(const nlohmann::json& record, co
       theirs = recorded[key].get<std::string>();
     } else {
       const ConfigKey* k = find_config_key(key);
-      theirs = exact_text(k->get(defaults));
+      theirs = recorded_text(*k, defaults);
       if (theirs == value) continue;
       theirs = "not recorded, the default " + theirs;
     }

@@ -516,6 +516,24 @@ TEST(RunFolder, ResumeRefusesAnotherRunsCheckpointAndEditedSettings) {
   EXPECT_NE(why.find("ends before the checkpoint's time"), std::string::npos) << why;
 }
 
+// The record keeps the settle window a run uses: the default (0, meaning
+// 1e-5 s) and an explicit 1e-5 s, as configurations written before the
+// default was 0 hold it, are one run; another window is another run.
+TEST(RunFolder, TheDefaultSettleWindowAndAnExplicitOneOfItsValueAreOneRun) {
+  const test::ScratchDir a("folder-window");
+  run_collision_job(folder_job(1), {a.path(), false, {}});
+  Config explicit_window = load_run_config(a.path());
+  ASSERT_EQ(explicit_window.run.settle_window, 0.0);
+  explicit_window.run.settle_window = kDefaultSettleWindow;
+  explicit_window.collision.duration = 2e-7;
+  EXPECT_EQ(run_collision_job(explicit_window, {a.path(), true, {}}).at("steps").get<std::uint64_t>(), 4000u);
+  Config other = load_run_config(a.path());
+  other.run.settle_window = 2e-5;
+  other.collision.duration = 3e-7;
+  const std::string why = input_error_of([&] { run_collision_job(other, {a.path(), true, {}}); });
+  EXPECT_NE(why.find("run.settle_window = 2e-05 (config.toml), 1e-05 (checkpoint.bin)"), std::string::npos) << why;
+}
+
 TEST(RunFolder, CheckpointWithoutRecordResumesWithAWarning) {
   const test::ScratchDir whole("folder-whole"), old("folder-old");
   const nlohmann::json ref = run_collision_job(folder_job(1), {whole.path(), false, {}});
