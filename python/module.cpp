@@ -5,10 +5,12 @@
 //
 // Threads and signals: the engine runs with the GIL released; progress
 // callbacks run on the calling thread with the GIL taken again. The module
-// installs no signal handler: at every poll of the run (at least every 1000
+// installs no signal handler for collide: at every poll of the run (at least every 1000
 // steps) it asks Python whether a signal arrived (PyErr_CheckSignals), and a
 // KeyboardInterrupt (or an exception in the callback) stops the run as SIGINT
 // stops the CLI: a checkpoint is written, and the exception reaches the caller.
+// grow() alone installs dustsim's handlers, for the growth's duration
+// (GrowthSignals below).
 #include <pybind11/functional.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -141,10 +143,29 @@ std::string collide(const std::optional<std::string>& file, const std::vector<st
   return result.dump();
 }
 
+// While a cluster grows, with the GIL released, no Python code runs to
+// notice a signal: for that time dustsim's own handlers record SIGINT and
+// SIGTERM, which growth polls (throw_if_interrupted), and an interrupted
+// growth raises KeyboardInterrupt; Python's handlers are put back after.
+class GrowthSignals {
+ public:
+  GrowthSignals() : previous_(install_interrupt_handlers()) { clear_interrupt(); }
+  ~GrowthSignals() {
+    restore_signal_handlers(previous_);
+    clear_interrupt();
+  }
+  GrowthSignals(const GrowthSignals&) = delete;
+  GrowthSignals& operator=(const GrowthSignals&) = delete;
+
+ private:
+  SignalHandlers previous_;
+};
+
 py::tuple grow(const std::optional<std::string>& file, const std::vector<std::string>& overrides) {
   const Config c = load(file, overrides);
   DescribedCluster cl;
   {
+    const GrowthSignals signals;
     py::gil_scoped_release release;
     cl = grow_described_cluster(c);
   }

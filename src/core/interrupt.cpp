@@ -15,9 +15,16 @@ static_assert(std::atomic<int>::is_always_lock_free);
 extern "C" void record_signal(int sig) { g_signal = sig; }
 }  // namespace
 
-void install_interrupt_handlers() {
-  std::signal(SIGINT, record_signal);
-  std::signal(SIGTERM, record_signal);
+SignalHandlers install_interrupt_handlers() {
+  SignalHandlers previous;
+  previous.sigint = std::signal(SIGINT, record_signal);
+  previous.sigterm = std::signal(SIGTERM, record_signal);
+  return previous;
+}
+
+void restore_signal_handlers(const SignalHandlers& previous) {
+  if (previous.sigint != SIG_ERR) std::signal(SIGINT, previous.sigint);
+  if (previous.sigterm != SIG_ERR) std::signal(SIGTERM, previous.sigterm);
 }
 
 int interrupt_signal() { return g_signal; }

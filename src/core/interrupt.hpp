@@ -8,7 +8,14 @@
 
 namespace dustsim {
 
-void install_interrupt_handlers();
+// The handlers SIGINT and SIGTERM had before install_interrupt_handlers().
+struct SignalHandlers {
+  void (*sigint)(int) = nullptr;
+  void (*sigterm)(int) = nullptr;
+};
+SignalHandlers install_interrupt_handlers();
+// Puts back the handlers install_interrupt_handlers() returned.
+void restore_signal_handlers(const SignalHandlers& previous);
 // The signal received (SIGINT, SIGTERM), or 0.
 int interrupt_signal();
 // For tests: forget a received signal.

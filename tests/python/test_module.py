@@ -218,6 +218,25 @@ def test_gil_released():
           f"the GIL is released while the engine runs ({len(during)} ticks in {elapsed:.2f} s)")
 
 
+def test_grow_interrupt():
+    """Ctrl-C during grow(): KeyboardInterrupt within a second or two, and
+    Python's own SIGINT handler back afterwards."""
+    code = ("import signal, dustsim\n"
+            "before = signal.getsignal(signal.SIGINT)\n"
+            "try:\n"
+            "    dustsim.grow(n=3000000)\n"
+            "except KeyboardInterrupt as e:\n"
+            "    print('interrupted:', e, signal.getsignal(signal.SIGINT) is before, flush=True)\n")
+    child = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(2.0)
+    child.send_signal(signal.SIGINT)
+    sent = time.monotonic()
+    out, err = child.communicate(timeout=60)
+    took = time.monotonic() - sent
+    check(child.returncode == 0 and "interrupted: interrupted by signal 2 while growing a cluster True" in out
+          and took < 5.0, f"grow() stops on Ctrl-C in {took:.1f} s with KeyboardInterrupt ({out!r} {err[-200:]!r})")
+
+
 def test_interrupt_and_resume():
     # About 3 s of running (1 s per 2e-5 s on the development machine): the
     # signal at 1 s comes mid-run.
@@ -361,7 +380,7 @@ def test_examples():
 
 
 for test in (test_material, test_grow, test_errors, test_collide_and_load, test_write_grains_and_clusters,
-             test_gil_released,
+             test_gil_released, test_grow_interrupt,
              test_interrupt_and_resume, test_run_folder, test_load_study, test_read_table, test_examples):
     print(f"-- {test.__name__}")
     test()
