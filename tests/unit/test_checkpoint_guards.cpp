@@ -79,6 +79,16 @@ TEST(Checkpoint, CorruptionAndTruncationAreInputErrors) {
   std::filesystem::remove(path);
 }
 
+// check_health's message for this state, or "no error".
+std::string guard_message(const Simulation& s, double total, double kinetic) {
+  try {
+    check_health(s, total, kinetic);
+  } catch (const SimulationError& err) {
+    return std::string(err.what());
+  }
+  return std::string("no error");
+}
+
 TEST(Guards, HealthyRunPasses) {
   Simulation sim = clump_sim();
   const Energies e = sim.energies();
@@ -109,20 +119,12 @@ TEST(Guards, ExcessiveOverlapAndEnergyGrowthAreCaught) {
   sim.refresh();
   // The deep overlap also stores energy, so the energy guard alone would stop
   // this state too: the message says which guard did.
-  const auto message = [](const Simulation& s, double total, double kinetic) {
-    try {
-      check_health(s, total, kinetic);
-    } catch (const SimulationError& err) {
-      return std::string(err.what());
-    }
-    return std::string("no error");
-  };
-  const std::string overlap = message(sim, e.total(), e.translational);
+  const std::string overlap = guard_message(sim, e.total(), e.translational);
   EXPECT_NE(overlap.find("overlap by"), std::string::npos) << overlap;
   EXPECT_NE(overlap.find("beyond the physical bound"), std::string::npos) << overlap;
   Simulation fast = clump_sim();
   for (auto& v : fast.particles().velocity) v *= 2.0;  // 4x the kinetic energy from nowhere
-  const std::string energy = message(fast, e.total(), e.translational + e.rotational);
+  const std::string energy = guard_message(fast, e.total(), e.translational + e.rotational);
   EXPECT_NE(energy.find("total energy"), std::string::npos) << energy;
   EXPECT_EQ(energy.find("overlap by"), std::string::npos) << energy;
   // Neither state is a large step or a coarse box: the message says so.
@@ -133,19 +135,11 @@ TEST(Guards, ExcessiveOverlapAndEnergyGrowthAreCaught) {
 // fastest grain more than 1 % of its radius, or a box whose far side resolves
 // positions coarser than 1e-6 of it.
 TEST(Guards, TheMessageNamesTheLikelyCause) {
-  const auto message = [](const Simulation& s, double total, double kinetic) {
-    try {
-      check_health(s, total, kinetic);
-    } catch (const SimulationError& err) {
-      return std::string(err.what());
-    }
-    return std::string("no error");
-  };
   Simulation fast = clump_sim();
   const Energies e = fast.energies();
   // 1e4 m/s at the clump's time step moves a grain far more than 1 % of R per step.
   fast.particles().velocity[3] = Vec3{1e4, 0, 0};
-  const std::string step = message(fast, e.total(), e.translational + e.rotational);
+  const std::string step = guard_message(fast, e.total(), e.translational + e.rotational);
   EXPECT_NE(step.find("likely a time step too large for this speed"), std::string::npos) << step;
   EXPECT_NE(step.find("the fastest grain, at 1e+04 m/s"), std::string::npos) << step;
 }
