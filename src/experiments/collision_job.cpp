@@ -186,7 +186,8 @@ Simulation start_or_resume(Config& config, const JobOptions& options, RunContext
   }
   prepare_new_run_folder(dir, options.overwrite);
   CollisionSetup setup = set_up_collision(config.material, config.collision, config.model);
-  check_run_cost(config, static_cast<double>(setup.particles.size()));  // clusters from files: their grains
+  // check_run_length counted the grains it grows; clusters from files are counted once read.
+  if (!config.collision.cluster_a.empty()) check_run_cost(config, static_cast<double>(setup.particles.size()));
   ctx.setup = setup_json(setup, config.collision);
   config.collision.box = setup.box.side;
   write_text_atomically(path_in(dir, "config.toml"), to_toml_text(config));
