@@ -26,20 +26,12 @@ runs="$(cd "$runs" && pwd)"
 # and v_sound in results.json (issue "as it was run").
 binary_commit="$(cat "$root/examples/ringl2012/background-commit")"
 
-# study file (under examples/ringl2012/) -> run folder (under $runs) and kept
-# folder (under docs/), in the order the queue runs them.
-queue=(
-  "rolling-cap:as-run/rolling-cap:docs/reproduction-as-run/rolling-cap"
-  "settle-check:as-run/settle-check:docs/reproduction-as-run/settle-check"
-  "reproduction-central:as-run/reproduction-central:docs/reproduction-as-run/reproduction-central"
-  "reproduction-peripheral:as-run/reproduction-peripheral:docs/reproduction-as-run/reproduction-peripheral"
-  "reproduction-phase:as-run/reproduction-phase:docs/reproduction-as-run/reproduction-phase"
-  "reproduction-baverage:as-run/reproduction-baverage:docs/reproduction-as-run/reproduction-baverage"
-  "reproduction-open:as-run/reproduction-open:docs/reproduction-as-run/reproduction-open"
-  "figure1:as-run/figure1:docs/reproduction-as-run/figure1"
-  "figure2:as-run/figure2:docs/reproduction-as-run/figure2"
-  "figure7:as-run/figure7:docs/reproduction-as-run/figure7"
-)
+# The studies, in order: examples/ringl2012/background-queue, one line each
+# (study file, run folder under $runs, kept folder under docs/, options of
+# export_study.py), read again
+# after each study so that a study appended there runs without a restart.
+queue_file="$root/examples/ringl2012/background-queue"
+entries() { grep -v '^[[:space:]]*\(#\|$\)' "$queue_file"; }
 
 binary="$runs/bin-$binary_commit/dustsim"
 pidfile="$runs/queue.pid"
@@ -59,8 +51,9 @@ build_binary() {
 
 run_queue() {
   build_binary
-  for entry in "${queue[@]}"; do
-    IFS=: read -r study folder kept <<< "$entry"
+  local i=1 study folder rest
+  while read -r study folder rest < <(entries | sed -n "${i}p"); do
+    i=$((i + 1))
     echo "background: $(date -u +%FT%TZ) $study -> $runs/$folder"
     nice -n 10 "$binary" sweep "$root/examples/ringl2012/$study.toml" --parallel 2 --out "$runs/$folder" ||
       echo "background: $study ended with status $?"
@@ -69,15 +62,15 @@ run_queue() {
 }
 
 status() {
-  for entry in "${queue[@]}"; do
-    IFS=: read -r study folder kept <<< "$entry"
+  local study folder kept keep_options
+  while read -r study folder kept keep_options; do
     local dir="$runs/$folder" total=0 done=0
     if [ -f "$dir/manifest.json" ]; then
       total=$(/usr/bin/python3 -c "import json,sys; print(len(json.load(open(sys.argv[1]))['jobs']))" "$dir/manifest.json")
       done=$(find "$dir/jobs" -name results.json 2> /dev/null | wc -l)
     fi
-    echo "$study: $done of $total finished ($dir); keep: /usr/bin/python3 scripts/export_study.py $dir $kept"
-  done
+    echo "$study: $done of $total finished ($dir); keep: /usr/bin/python3 scripts/export_study.py $dir $kept${keep_options:+ $keep_options}"
+  done < <(entries)
   if [ -f "$pidfile" ] && kill -0 "$(cat "$pidfile")" 2> /dev/null; then
     echo "queue running (pid $(cat "$pidfile")); log $runs/queue.log"
   else

@@ -7,9 +7,11 @@ they read the study; leaves out grain states, checkpoints and pictures.
 Only finished jobs (those with a results.json) are copied; running it again
 adds the jobs finished since and refreshes the manifest. With --final-states
 each job's final.grains goes along gzip-compressed (final.grains.gz, which
-dustsim reads as it is), for the few runs whose final state is kept.
+dustsim reads as it is), for the few runs whose final state is kept; with
+--pictures its final pictures (final.png, by original cluster, and
+final-filling.png, the cut-away by local filling factor).
 
-    /usr/bin/python3 scripts/export_study.py runs/STUDY docs/reproduction/STUDY [--final-states]
+    /usr/bin/python3 scripts/export_study.py runs/STUDY docs/reproduction/STUDY [--final-states] [--pictures]
 """
 import argparse
 import gzip
@@ -19,6 +21,7 @@ import sys
 
 STUDY_FILES = ("manifest.json",)
 JOB_FILES = ("results.json", "timeseries.csv", "settle.csv", "config.toml")
+PICTURES = ("final.png", "final-filling.png")
 
 
 def main():
@@ -26,6 +29,7 @@ def main():
     ap.add_argument("study", type=pathlib.Path, help="the study's output folder (holding manifest.json and jobs/)")
     ap.add_argument("dest", type=pathlib.Path, help="where the copy goes")
     ap.add_argument("--final-states", action="store_true", help="also each job's final.grains, as final.grains.gz")
+    ap.add_argument("--pictures", action="store_true", help="also each job's " + " and ".join(PICTURES))
     args = ap.parse_args()
     if not (args.study / "manifest.json").is_file():
         sys.exit(f"{args.study}: no manifest.json (not a study folder)")
@@ -37,7 +41,7 @@ def main():
         job = results.parent
         target = args.dest / "jobs" / job.name
         target.mkdir(parents=True, exist_ok=True)
-        for name in JOB_FILES:
+        for name in JOB_FILES + (PICTURES if args.pictures else ()):
             if (job / name).is_file():
                 shutil.copy2(job / name, target / name)
         if args.final_states and (job / "final.grains").is_file():

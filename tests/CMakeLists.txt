@@ -65,6 +65,9 @@ if(DEBIAN_PYTHON)
   # The reproduction's report on its tiny committed subset (docs/reproduction.md).
   add_test(NAME reproduction_report COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/sweep/reproduction_report_test.py
            $<TARGET_FILE:dustsim> ${CMAKE_CURRENT_BINARY_DIR}/reproduction-report-work ${PROJECT_SOURCE_DIR})
+  # The size study's page (docs/size-study.md) on synthetic kept runs.
+  add_test(NAME size_study_report COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/sweep/size_study_report_test.py
+           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/size-study-report-work)
   # Keeping a study's small results (and, on demand, compressed final states).
   add_test(NAME export_study COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/sweep/export_study_test.py
            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/export-study-work)

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """scripts/export_study.py: copies finished jobs' small files only, and with
---final-states the final state gzip-compressed, byte-stable across reruns.
+--final-states the final state gzip-compressed, byte-stable across reruns,
+with --pictures the final pictures.
 Usage: export_study_test.py SOURCE_DIR WORK_DIR"""
 import gzip
 import json
@@ -19,7 +20,8 @@ def main():
         os.makedirs(d)
         for name, text in (("timeseries.csv", "step\n0\n"), ("config.toml", "[collision]\n"),
                            ("final.grains", "# dustsim-grains 1\n" + "0 0 1 2 3\n" * 1000),
-                           ("checkpoint.bin", "binary"), ("final.png", "picture")):
+                           ("checkpoint.bin", "binary"), ("final.png", "picture"),
+                           ("final-filling.png", "cut-away"), ("initial.png", "start")):
             with open(os.path.join(d, name), "w") as f:
                 f.write(text)
         if finished:
@@ -44,6 +46,13 @@ def main():
     plain = os.path.join(work, "plain")
     subprocess.run([sys.executable, script, study, plain], check=True)
     assert not os.path.exists(os.path.join(plain, "jobs", "done", "final.grains.gz"))
+    # With --pictures the two final pictures, not the initial one.
+    pictures = os.path.join(work, "pictures")
+    subprocess.run([sys.executable, script, study, pictures, "--pictures"], check=True)
+    files = sorted(os.listdir(os.path.join(pictures, "jobs", "done")))
+    assert files == ["config.toml", "final-filling.png", "final.png", "results.json", "timeseries.csv"], files
+    with open(os.path.join(pictures, "jobs", "done", "final-filling.png")) as f:
+        assert f.read() == "cut-away"
     print("export_study tests passed")
 
 
