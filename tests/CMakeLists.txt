@@ -5,6 +5,7 @@ add_executable(dustsim_tests
   unit/test_material.cpp
   unit/test_contact_terms.cpp
   unit/test_jkr.cpp
+  unit/test_cube_root.cpp
   unit/test_dt_springs.cpp
   unit/test_grain_radii.cpp
   unit/test_contact_model.cpp

@@ -127,37 +127,41 @@ inline Vec3 moved(const Vec3& n, const Vec3& c, double r) {
 
 // Yields the springs stretched past their critical displacements (sliding
 // first, then rolling with the moved pointers, then twisting); returns the
-// spring energy each took out.
+// spring energy each took out. Without branches (every move is computed and
+// kept only where its spring yields), for the kernel's vector lanes; a spring
+// that does not yield leaves the state's bits as they were.
 inline Dissipated yield(State& s, const Params& p, const Vec3& normal, double radius_i, double radius_j,
                         double reduced_radius) {
   Dissipated out;
   Displacements d = displacements(s, normal, radius_i, radius_j, reduced_radius);
   const double zeta = norm(d.sliding);
-  if (zeta > p.sliding_critical) {
+  const bool slides = zeta > p.sliding_critical;
+  {
     const double before = 0.5 * p.sliding_stiffness * zeta * zeta;
     const Vec3 excess = (1.0 - p.sliding_critical / zeta) * d.sliding;
     // dn_i = -excess / (R_i + R_j), dn_j = +excess / (R_i + R_j): then
     // R_i dn_i - R_j dn_j = -excess, and dn_i + dn_j = 0 leaves xi as it was
     // (for like grains each pointer takes half the excess).
-    s.pointer_i = moved(s.pointer_i, excess, radius_i + radius_j);
-    s.pointer_j = moved(s.pointer_j, -excess, radius_i + radius_j);
+    s.pointer_i = select(slides, moved(s.pointer_i, excess, radius_i + radius_j), s.pointer_i);
+    s.pointer_j = select(slides, moved(s.pointer_j, -excess, radius_i + radius_j), s.pointer_j);
     d = displacements(s, normal, radius_i, radius_j, reduced_radius);
-    out.sliding = before - 0.5 * p.sliding_stiffness * norm2(d.sliding);
+    out.sliding = slides ? before - 0.5 * p.sliding_stiffness * norm2(d.sliding) : 0.0;
   }
   const double xi = norm(d.rolling);
-  if (xi > p.rolling_critical) {
+  const bool rolls = xi > p.rolling_critical;
+  {
     const double before = 0.5 * p.rolling_stiffness * xi * xi;
     const Vec3 excess = (1.0 - p.rolling_critical / xi) * d.rolling;
     // R_red (dn_i + dn_j) = -excess, since R_red (1/R_i + 1/R_j) = 1.
-    s.pointer_i = moved(s.pointer_i, excess, radius_i);
-    s.pointer_j = moved(s.pointer_j, excess, radius_j);
+    s.pointer_i = select(rolls, moved(s.pointer_i, excess, radius_i), s.pointer_i);
+    s.pointer_j = select(rolls, moved(s.pointer_j, excess, radius_j), s.pointer_j);
     d = displacements(s, normal, radius_i, radius_j, reduced_radius);
-    out.rolling = before - 0.5 * p.rolling_stiffness * norm2(d.rolling);
+    out.rolling = rolls ? before - 0.5 * p.rolling_stiffness * norm2(d.rolling) : 0.0;
   }
-  if (std::abs(s.twist) > p.twisting_critical) {
-    out.twisting = 0.5 * p.twisting_stiffness * (s.twist * s.twist - p.twisting_critical * p.twisting_critical);
-    s.twist = std::copysign(p.twisting_critical, s.twist);
-  }
+  const bool twists = std::abs(s.twist) > p.twisting_critical;
+  out.twisting =
+      twists ? 0.5 * p.twisting_stiffness * (s.twist * s.twist - p.twisting_critical * p.twisting_critical) : 0.0;
+  s.twist = twists ? std::copysign(p.twisting_critical, s.twist) : s.twist;
   return out;
 }
 
@@ -174,7 +178,24 @@ struct Loads {
   }
 };
 
-// Each spring's loads (the gradients of its own energy above).
+// Each spring's loads, the gradient of its own energy above (d: the state's
+// displacements at normal n, `distance` = |x_i - x_j| [m]); only the sliding
+// spring exerts a force.
+inline Loads sliding_loads(const State& s, const Params& p, const Displacements& d, double distance, double radius_i,
+                           double radius_j) {
+  const Vec3 ks_zeta = p.sliding_stiffness * d.sliding;
+  return {(d.lever / distance) * ks_zeta, -radius_i * cross(s.pointer_i, ks_zeta),
+          radius_j * cross(s.pointer_j, ks_zeta)};
+}
+inline Loads rolling_loads(const State& s, const Params& p, const Displacements& d, double reduced_radius) {
+  const Vec3 kr_xi = (p.rolling_stiffness * reduced_radius) * d.rolling;
+  return {Vec3{}, -cross(s.pointer_i, kr_xi), -cross(s.pointer_j, kr_xi)};
+}
+inline Loads twisting_loads(const Params& p, const Displacements& d, const Vec3& normal) {
+  const double kt_phi = p.twisting_stiffness * d.twist;
+  return {Vec3{}, (-kt_phi) * normal, kt_phi * normal};
+}
+
 struct SpringLoads {
   Loads sliding, rolling, twisting;
 };
@@ -182,21 +203,21 @@ struct SpringLoads {
 inline SpringLoads loads_by_spring(const State& s, const Params& p, const Vec3& normal, double distance,
                                    double radius_i, double radius_j, double reduced_radius) {
   const Displacements d = displacements(s, normal, radius_i, radius_j, reduced_radius);
-  const Vec3 ks_zeta = p.sliding_stiffness * d.sliding;
-  const Vec3 kr_xi = (p.rolling_stiffness * reduced_radius) * d.rolling;
-  const Vec3 kt_phi = (p.twisting_stiffness * d.twist) * normal;
-  return {{(d.lever / distance) * ks_zeta, -radius_i * cross(s.pointer_i, ks_zeta), radius_j * cross(s.pointer_j, ks_zeta)},
-          {Vec3{}, -cross(s.pointer_i, kr_xi), -cross(s.pointer_j, kr_xi)},
-          {Vec3{}, -kt_phi, kt_phi}};
+  return {sliding_loads(s, p, d, distance, radius_i, radius_j), rolling_loads(s, p, d, reduced_radius),
+          twisting_loads(p, d, normal)};
 }
 
-// The springs' force and torques together: the sum of loads_by_spring's
-// (only the sliding spring exerts a force); `distance` = |x_i - x_j| [m].
+// The springs' force and torques together: the sum of the three springs'
+// loads, in the order sliding, rolling, twisting; `distance` = |x_i - x_j| [m].
 inline Loads loads(const State& s, const Params& p, const Vec3& normal, double distance, double radius_i,
                    double radius_j, double reduced_radius) {
-  const SpringLoads l = loads_by_spring(s, p, normal, distance, radius_i, radius_j, reduced_radius);
-  return {l.sliding.force_i, l.sliding.torque_i + l.rolling.torque_i + l.twisting.torque_i,
-          l.sliding.torque_j + l.rolling.torque_j + l.twisting.torque_j};
+  const Displacements d = displacements(s, normal, radius_i, radius_j, reduced_radius);
+  Loads out = sliding_loads(s, p, d, distance, radius_i, radius_j);
+  const Loads rolling = rolling_loads(s, p, d, reduced_radius);
+  const Loads twisting = twisting_loads(p, d, normal);
+  out.torque_i = out.torque_i + rolling.torque_i + twisting.torque_i;
+  out.torque_j = out.torque_j + rolling.torque_j + twisting.torque_j;
+  return out;
 }
 
 // Each spring's elastic energy [J].

@@ -23,6 +23,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/cube_root.hpp"
+
 namespace dustsim::jkr {
 
 // The JKR scales of one pair.
@@ -61,11 +63,11 @@ inline double overlap(double contact_radius, const Scales& s) {
 // exactly at d = -1/48^(1/3), the break (delta = -delta_c), where the branch
 // turns (q'(y) = 0): the discriminant is floored at 0 and q' at 0.05 (near the
 // break the closed form needs no correction and the step stays ~1e-16).
-// Branch-free, for the kernel's vector lanes.
+// Branch-free and without library calls (cube_root), for the kernel's vector lanes.
 inline double contact_radius(double overlap, const Scales& s) {
   const double d = overlap / s.overlap_scale;
   const double root = std::sqrt(std::max(1.0 / 1296.0 + d * d * d / 27.0, 0.0));
-  const double a = std::cbrt(1.0 / 36.0 + root);
+  const double a = cube_root(1.0 / 36.0 + root);  // >= 1/36: a normal double
   const double m = a - d / (3.0 * a);
   const double sm = std::sqrt(2.0 * m);
   double y = 0.5 * (sm + std::sqrt(std::max(4.0 / (3.0 * sm) - sm * sm, 0.0)));

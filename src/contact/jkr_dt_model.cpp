@@ -20,6 +20,7 @@ JkrSpringsModel::JkrSpringsModel(const Material& m, const ModelSettings& s)
       surface_energy_(m.surface_energy),
       rolling_critical_(m.rolling_yield_distance),
       springs_on_(s.friction),
+      springs_(s.friction ? 1.0 : 0.0),
       damping_{normal_hertz::stiffness(m), s.damping ? m.damping_time : 0.0,
                -std::numeric_limits<double>::infinity()},
       time_step_(s.time_step),
@@ -62,60 +63,13 @@ dominik_tielens::Params JkrSpringsModel::springs(const jkr::Scales& s, double re
   return reduced_radius == like_reduced_radius_ ? like_springs_ : springs_of(s, reduced_radius);
 }
 
-namespace {
-
-// Each spring's fall of stored energy from `before` to `now` [J]: what its
-// yields took out in between.
-Dissipation fall_of(const dominik_tielens::SpringEnergies& before, const dominik_tielens::SpringEnergies& now) {
-  Dissipation lost;
-  lost.sliding = before.sliding - now.sliding;
-  lost.rolling = before.rolling - now.rolling;
-  lost.twisting = before.twisting - now.twisting;
-  return lost;
-}
-
-}  // namespace
-
 ContactForces JkrSpringsModel::evaluate(const ContactGeometry& g, const PairInertia&, double dt, bool& formed,
-                                   JkrSpringsContact& c) const {
-  c.damping_force = 0.0;
-  c.lost = {};
-  const jkr::Scales s = scales(g.reduced_radius);
-  if (!formed) {
-    if (!(g.overlap > 0.0)) return {};
-    // Touching: the contact forms at once with a finite radius, and the
-    // motion loses -U (U < 0 there). At a set-up's evaluation (dt = 0) the
-    // contact is part of the initial state: nothing is lost.
-    formed = true;
-    c.springs = dominik_tielens::State::formed(g.normal);
-    c.stored = {};  // the springs start unstretched
-    if (dt > 0.0) c.lost.forming -= jkr::energy(jkr::contact_radius(g.overlap, s), s);
-  } else {
-    dominik_tielens::advance(c.springs, g.spin_i, g.spin_j, g.normal, dt);
-    if (!jkr::holds(g.overlap, s)) {
-      // Pulled past -delta_c: the contact breaks with what it still holds.
-      c.lost += break_up(g, c);
-      formed = false;
-      return {};
-    }
-  }
-  const double a = jkr::contact_radius(g.overlap, s);
-  c.damping_force = normal_hertz::damping_force(a, g.overlap_rate, damping_);
-  ContactForces out{(jkr::force(a, s) + c.damping_force) * g.normal, {}, {}};
-  if (springs_on_) {
-    const dominik_tielens::Params sp = springs(s, g.reduced_radius);
-    dominik_tielens::yield(c.springs, sp, g.normal, g.radius_i, g.radius_j, g.reduced_radius);
-    const dominik_tielens::SpringEnergies now =
-        dominik_tielens::energies(c.springs, sp, g.normal, g.radius_i, g.radius_j, g.reduced_radius);
-    c.lost += fall_of(c.stored, now);
-    c.stored = now;
-    const dominik_tielens::Loads l =
-        dominik_tielens::loads(c.springs, sp, g.normal, g.distance, g.radius_i, g.radius_j, g.reduced_radius);
-    out.force_i += l.force_i;
-    out.torque_i = l.torque_i;
-    out.torque_j = l.torque_j;
-  }
-  return out;
+                                        JkrSpringsContact& c) const {
+  JkrSpringsLanes<1> lane;
+  lane.load(0, c, formed);
+  const ContactForces f = evaluate_lane(g, pair_constants(g.reduced_radius), dt, lane, 0);
+  formed = lane.store(0, c);
+  return f;
 }
 
 Dissipation JkrSpringsModel::work_lost(const ContactGeometry& g, const JkrSpringsContact& c, double dt) const {
@@ -146,11 +100,7 @@ JkrSpringsContact JkrSpringsModel::restored(const ContactGeometry& g, const JkrS
 }
 
 Dissipation JkrSpringsModel::break_up(const ContactGeometry& g, const JkrSpringsContact& c) const {
-  const jkr::Scales s = scales(g.reduced_radius);
-  const dominik_tielens::SpringEnergies now = spring_energies(g, c);
-  Dissipation lost = fall_of(c.stored, now);
-  lost.breaking = jkr::energy(jkr::breaking_radius(s), s) + now.total();
-  return lost;
+  return break_losses(scales(g.reduced_radius), c.stored, spring_energies(g, c));
 }
 
 double JkrSpringsModel::contact_energy(const ContactGeometry& g, const JkrSpringsContact& c) const {

@@ -46,6 +46,68 @@ struct JkrSpringsContact {
   }
 };
 
+// The law's per-pair state for a block of B contacts, one array per
+// quantity (structure of arrays), so that JkrSpringsModel::evaluate_lane
+// vectorizes across the lanes: the engine loads each contact's state into a
+// lane, evaluates every lane, and stores the lanes back
+// (engine/contact_kernel.hpp, evaluate_with_state).
+template <int B>
+struct JkrSpringsLanes {
+  alignas(64) double formed[B];  // 1: a formed contact, 0: none
+  alignas(64) double pix[B], piy[B], piz[B], pjx[B], pjy[B], pjz[B], twist[B];  // the springs (dominik_tielens::State)
+  alignas(64) double stored_sliding[B], stored_rolling[B], stored_twisting[B];  // their energies [J]
+  // The evaluation's other results (JkrSpringsContact::damping_force, lost).
+  alignas(64) double damping_force[B];
+  alignas(64) double lost_sliding[B], lost_rolling[B], lost_twisting[B], lost_forming[B], lost_breaking[B];
+
+  // Lane k takes contact c; a slot without a formed contact gets unit
+  // pointers along x (not read, but finite in the lane's arithmetic).
+  void load(int k, const JkrSpringsContact& c, bool is_formed) {
+    formed[k] = is_formed ? 1.0 : 0.0;
+    const dominik_tielens::State st = is_formed ? c.springs : dominik_tielens::State::formed({1.0, 0.0, 0.0});
+    set_springs(k, st);
+    const dominik_tielens::SpringEnergies e = is_formed ? c.stored : dominik_tielens::SpringEnergies{};
+    stored_sliding[k] = e.sliding;
+    stored_rolling[k] = e.rolling;
+    stored_twisting[k] = e.twisting;
+  }
+  // Lane k back into contact c (its springs only while formed); whether it is formed.
+  bool store(int k, JkrSpringsContact& c) const {
+    const bool is_formed = formed[k] != 0.0;
+    if (is_formed) {
+      c.springs = springs(k);
+      c.stored = stored(k);
+    }
+    c.damping_force = damping_force[k];
+    c.lost = {};
+    c.lost.sliding = lost_sliding[k];
+    c.lost.rolling = lost_rolling[k];
+    c.lost.twisting = lost_twisting[k];
+    c.lost.forming = lost_forming[k];
+    c.lost.breaking = lost_breaking[k];
+    return is_formed;
+  }
+  // Lane `to` repeats lane `from`'s state (the padding of a block).
+  void copy(int from, int to) {
+    for (double* a : {formed, pix, piy, piz, pjx, pjy, pjz, twist, stored_sliding, stored_rolling, stored_twisting})
+      a[to] = a[from];
+  }
+
+  dominik_tielens::State springs(int k) const {
+    return {{pix[k], piy[k], piz[k]}, {pjx[k], pjy[k], pjz[k]}, twist[k]};
+  }
+  void set_springs(int k, const dominik_tielens::State& st) {
+    pix[k] = st.pointer_i.x;
+    piy[k] = st.pointer_i.y;
+    piz[k] = st.pointer_i.z;
+    pjx[k] = st.pointer_j.x;
+    pjy[k] = st.pointer_j.y;
+    pjz[k] = st.pointer_j.z;
+    twist[k] = st.twist;
+  }
+  dominik_tielens::SpringEnergies stored(int k) const { return {stored_sliding[k], stored_rolling[k], stored_twisting[k]}; }
+};
+
 class JkrSpringsModel {
  public:
   // Throws InputError naming the key for settings the law cannot run with
@@ -62,6 +124,8 @@ class JkrSpringsModel {
   // What the engine asks of a law (contact/contact_law.hpp).
   static constexpr const char* kName = kJkrSpringsLaw;
   using PairState = JkrSpringsContact;
+  template <int B>
+  using Lanes = JkrSpringsLanes<B>;
   static constexpr bool kAlwaysBooksLosses = true;
   // A formed contact holds to delta = -delta_c [m].
   double holding_range(double reduced_radius) const { return scales(reduced_radius).critical_separation; }
@@ -75,8 +139,27 @@ class JkrSpringsModel {
   // it holds when it breaks, and each spring's fall of stored energy since
   // the last evaluation; contact.damping_force: the damping force along n
   // [N], for work_lost. `pair` is not read (the law has no regularisation).
+  // The one-contact form of evaluate_lane (a block of one).
   ContactForces evaluate(const ContactGeometry& g, const PairInertia& pair, double dt, bool& formed,
                          JkrSpringsContact& contact) const;
+
+  // What a pair of reduced radius R_red [m] evaluates with: its JKR scales
+  // and spring constants (those of like grains computed once).
+  struct PairConstants {
+    jkr::Scales scales;
+    dominik_tielens::Params springs;
+  };
+  PairConstants pair_constants(double reduced_radius) const {
+    const jkr::Scales s = scales(reduced_radius);
+    return {s, springs(s, reduced_radius)};
+  }
+
+  // The same for lane k of a block (JkrSpringsLanes), with the pair's
+  // constants c (pair_constants(R_red)): no branches, so that a loop over the
+  // lanes vectorizes. Every case (a contact forming, formed, breaking, or
+  // none) is computed and the lane keeps its own.
+  template <class Block>
+  ContactForces evaluate_lane(const ContactGeometry& g, const PairConstants& c, double dt, Block& lanes, int k) const;
 
   // The rest of a step's losses of a formed contact: minus the work over dt of
   // the damping force and of each spring's loads (from its state after
@@ -109,6 +192,25 @@ class JkrSpringsModel {
   double surface_energy() const { return surface_energy_; }
 
  private:
+  // Each spring's fall of stored energy from `before` to `now` [J]: what its
+  // yields took out in between.
+  static Dissipation falls(const dominik_tielens::SpringEnergies& before, const dominik_tielens::SpringEnergies& now) {
+    Dissipation lost;
+    lost.sliding = before.sliding - now.sliding;
+    lost.rolling = before.rolling - now.rolling;
+    lost.twisting = before.twisting - now.twisting;
+    return lost;
+  }
+  // A contact that breaks holding spring energies `held` (stored `before` at
+  // its last evaluation): the springs' fall up to now, and as breaking JKR's
+  // U at the break (0.0889 F_c delta_c) and the springs' energy [J].
+  static Dissipation break_losses(const jkr::Scales& s, const dominik_tielens::SpringEnergies& before,
+                                  const dominik_tielens::SpringEnergies& held) {
+    Dissipation lost = falls(before, held);
+    lost.breaking = jkr::energy(jkr::breaking_radius(s), s) + held.total();
+    return lost;
+  }
+
   // The scales and springs of a pair of reduced radius R_red, computed.
   jkr::Scales scales_of(double reduced_radius) const;
   dominik_tielens::Params springs_of(const jkr::Scales& s, double reduced_radius) const;
@@ -119,6 +221,7 @@ class JkrSpringsModel {
   double surface_energy_;      // gamma [J/m^2]
   double rolling_critical_;    // xi_crit [m]
   bool springs_on_;            // model.friction
+  double springs_;             // 1.0 with model.friction, 0.0 without (what the lanes compare: a bool kept from vectorizing)
   normal_hertz::Params damping_;  // 4/3 E* and A (damping only)
   double time_step_;
   // Like grains of the material: R_red as PairRadii gives it, and its scales
@@ -127,6 +230,67 @@ class JkrSpringsModel {
   jkr::Scales like_scales_;
   dominik_tielens::Params like_springs_;
 };
+
+template <class Block>
+ContactForces JkrSpringsModel::evaluate_lane(const ContactGeometry& g, const PairConstants& c, double dt, Block& l,
+                                             int k) const {
+  namespace dtl = dominik_tielens;
+  const jkr::Scales& s = c.scales;
+  const dtl::Params& sp = c.springs;
+  const bool was_formed = l.formed[k] != 0.0;
+  // Touching: the contact forms at once with a finite radius. Pulled past
+  // -delta_c: it breaks with what it still holds.
+  // (& and | rather than && and ||: no short-circuit branches in the lanes.)
+  const bool forming = !was_formed & (g.overlap > 0.0);
+  const bool breaking = was_formed & !jkr::holds(g.overlap, s);
+  const bool formed = forming | (was_formed & !breaking);
+  // A formed contact's pointers turn with its grains; a new one starts unstretched.
+  dtl::State springs = l.springs(k);
+  dtl::advance(springs, g.spin_i, g.spin_j, g.normal, dt);
+  // (dtl::State::formed, written out: n_i = -n, n_j = +n, no twist.)
+  springs = {select(forming, -g.normal, springs.pointer_i), select(forming, g.normal, springs.pointer_j),
+             forming ? 0.0 : springs.twist};
+  const dtl::SpringEnergies before = forming ? dtl::SpringEnergies{} : l.stored(k);
+
+  const double a = jkr::contact_radius(g.overlap, s);
+  const double damping = normal_hertz::damping_force(a, g.overlap_rate, damping_);
+  ContactForces f{(jkr::force(a, s) + damping) * g.normal, {}, {}};
+  // What the springs hold as the contact breaks (before any yield), and after
+  // their yield. Computed whether model.friction is on or not, and kept only
+  // where it is (a branch here would keep the loop from vectorizing).
+  const bool on = springs_ != 0.0;
+  const dtl::SpringEnergies pulled = dtl::energies(springs, sp, g.normal, g.radius_i, g.radius_j, g.reduced_radius);
+  dtl::State yielded = springs;
+  dtl::yield(yielded, sp, g.normal, g.radius_i, g.radius_j, g.reduced_radius);
+  const dtl::SpringEnergies after = dtl::energies(yielded, sp, g.normal, g.radius_i, g.radius_j, g.reduced_radius);
+  const dtl::Loads loads = dtl::loads(yielded, sp, g.normal, g.distance, g.radius_i, g.radius_j, g.reduced_radius);
+  const dtl::SpringEnergies held = on ? pulled : dtl::SpringEnergies{};
+  const dtl::SpringEnergies now = on ? after : dtl::SpringEnergies{};
+  springs = {select(on, yielded.pointer_i, springs.pointer_i), select(on, yielded.pointer_j, springs.pointer_j),
+             on ? yielded.twist : springs.twist};
+  f.force_i = select(on, f.force_i + loads.force_i, f.force_i);
+  f.torque_i = select(on, loads.torque_i, Vec3{});
+  f.torque_j = select(on, loads.torque_j, Vec3{});
+  // Each spring's fall of energy since the last evaluation (its yields), and
+  // for a contact that breaks what it still held; forming releases -U (U < 0
+  // at touching), except at a set-up's evaluation (dt = 0: the contact is
+  // part of the initial state).
+  const Dissipation fell = falls(before, now);
+  const Dissipation broke = break_losses(s, before, held);
+  l.lost_sliding[k] = breaking ? broke.sliding : formed ? fell.sliding : 0.0;
+  l.lost_rolling[k] = breaking ? broke.rolling : formed ? fell.rolling : 0.0;
+  l.lost_twisting[k] = breaking ? broke.twisting : formed ? fell.twisting : 0.0;
+  l.lost_breaking[k] = breaking ? broke.breaking : 0.0;
+  l.lost_forming[k] = forming & (dt > 0.0) ? -jkr::energy(a, s) : 0.0;
+  l.damping_force[k] = formed ? damping : 0.0;
+  l.formed[k] = formed ? 1.0 : 0.0;
+  l.set_springs(k, springs);
+  l.stored_sliding[k] = now.sliding;
+  l.stored_rolling[k] = now.rolling;
+  l.stored_twisting[k] = now.twisting;
+  const Vec3 none{};
+  return {select(formed, f.force_i, none), select(formed, f.torque_i, none), select(formed, f.torque_j, none)};
+}
 
 // The JKR equilibrium scales of two like grains of the material (R_red = R_g / 2).
 jkr::Scales like_grain_scales(const Material& material);

@@ -31,6 +31,12 @@ constexpr Vec3 cross(const Vec3& a, const Vec3& b) {
 constexpr double norm2(const Vec3& a) { return dot(a, a); }
 inline double norm(const Vec3& a) { return std::sqrt(norm2(a)); }
 
+// a where `take_a`, else b, component by component (no branch: vector lanes
+// compute both and blend).
+constexpr Vec3 select(bool take_a, const Vec3& a, const Vec3& b) {
+  return {take_a ? a.x : b.x, take_a ? a.y : b.y, take_a ? a.z : b.z};
+}
+
 // 3x3 matrix, row-major, for rigid rotations.
 struct Mat3 {
   double m[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};

@@ -185,6 +185,15 @@ std::size_t gather_contacts(const GrainArrays& grains, const UniformPair* unifor
                  : gather<false, true>(grains, UniformPair{}, pair_i, pair_j, next, end, slots, block);
 }
 
+int pad_block(ContactBlock& block, bool uniform) {
+  const int lanes = (block.count + 7) / 8 * 8;
+  for (int k = block.count; k < lanes; ++k) {
+    if (uniform) copy_lane<true>(block, 0, k);
+    else copy_lane<false>(block, 0, k);
+  }
+  return lanes;
+}
+
 void evaluate_losses(const ContactModel& model, const UniformPair* uniform, ContactBlock& half, ContactBlock& full,
                      BlockLosses& out) {
   if (uniform) losses<true>(model, *uniform, half, full, out);

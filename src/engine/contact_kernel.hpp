@@ -134,23 +134,65 @@ inline void store_lane(BlockForces& out, int k, const ContactForces& f) {
   out.tjz[k] = f.torque_j.z;
 }
 
-// A law with per-pair state for the block's contacts, contact by contact,
-// each with its slot's flag and state (`flags`, `states` indexed by slot;
-// one writer per slot: the pair's evaluator); sets kLossPending in each
-// slot's flag (the step's booking clears it). Returns the contacts still
-// formed after the evaluation. `dt`: the time since the last evaluation.
+// Pads the block's inputs to whole vectors: lanes count .. the next multiple
+// of 8 repeat lane 0 (computed, not meaningful); returns that multiple.
+int pad_block(ContactBlock& block, bool uniform);
+
+// Lane k of a law with per-pair state, in its own function so that the
+// law's aggregates (geometry, forces) are ordinary locals that the compiler
+// splits into scalars once inlined (declared inside the simd loop they would
+// become per-lane arrays).
+template <bool Uniform, class Law, class Lanes, class Constants>
+inline void evaluate_state_lane(const Law& law, const UniformPair& u, const Constants& uniform_constants,
+                                const ContactBlock& __restrict in, Lanes& __restrict lanes, double dt,
+                                BlockForces& __restrict out, int k) {
+  const PairRadii radii = Uniform ? u.radii : PairRadii::of(in.ri[k], in.rj[k]);
+  const ContactGeometry g = block_geometry(in, in, radii, k);
+  if constexpr (Uniform) {
+    store_lane(out, k, law.evaluate_lane(g, uniform_constants, dt, lanes, k));
+  } else {
+    store_lane(out, k, law.evaluate_lane(g, law.pair_constants(radii.reduced_radius), dt, lanes, k));
+  }
+}
+
+// Flattened: every call inside (the law's lane and the inline functions it
+// calls) is inlined, which the simd loop needs to vectorize.
+template <bool Uniform, class Law, class Lanes>
+[[gnu::flatten]] void evaluate_state_lanes(const Law& model, const UniformPair& uniform, const ContactBlock& in, Lanes& lanes,
+                          int count, double dt, BlockForces& out) {
+  // The law's constants in locals: the compiler then knows the stores to the
+  // lanes and to `out` cannot change them, and vectorizes.
+  const Law law = model;
+  const UniformPair u = uniform;
+  const auto constants = law.pair_constants(u.radii.reduced_radius);
+#pragma omp simd
+  for (int k = 0; k < count; ++k) evaluate_state_lane<Uniform>(law, u, constants, in, lanes, dt, out, k);
+}
+
+// A law with per-pair state for the block's contacts: each contact's slot
+// (its flag and state; `flags`, `states` indexed by slot; one writer per
+// slot: the pair's evaluator) loaded into a lane of `lanes` (the law's
+// structure of arrays), every lane evaluated without branches
+// (Law::evaluate_lane, vectorized), the lanes stored back; sets
+// kSlotLossPending in each slot's flag (the step's booking clears it).
+// Returns the contacts still formed after the evaluation. `dt`: the time
+// since the last evaluation. Pads `in` (pad_block).
 template <class Law>
-int evaluate_with_state(const Law& law, const UniformPair* uniform, const ContactBlock& in, unsigned char* flags,
-                        typename Law::PairState* states, double dt, BlockForces& out) {
+int evaluate_with_state(const Law& law, const UniformPair* uniform, ContactBlock& in, unsigned char* flags,
+                        typename Law::PairState* states, double dt, typename Law::template Lanes<kPairBlock>& lanes,
+                        BlockForces& out) {
+  if (in.count == 0) return 0;
+  for (int k = 0; k < in.count; ++k) lanes.load(k, states[in.slot[k]], (flags[in.slot[k]] & kSlotFormed) != 0);
+  const int padded = pad_block(in, uniform != nullptr);
+  for (int k = in.count; k < padded; ++k) lanes.copy(0, k);
+  if (uniform) evaluate_state_lanes<true>(law, *uniform, in, lanes, padded, dt, out);
+  else evaluate_state_lanes<false>(law, UniformPair{}, in, lanes, padded, dt, out);
   int held = 0;
   for (int k = 0; k < in.count; ++k) {
     const std::uint32_t s = in.slot[k];
-    bool formed = (flags[s] & kSlotFormed) != 0;
-    const ContactForces f = law.evaluate(block_geometry(in, in, block_radii(uniform, in, k), k),
-                                         block_inertia(uniform, in, k), dt, formed, states[s]);
+    const bool formed = lanes.store(k, states[s]);
     flags[s] = static_cast<unsigned char>((formed ? kSlotFormed : 0) | kSlotLossPending);
     held += formed ? 1 : 0;
-    store_lane(out, k, f);
   }
   return held;
 }

@@ -17,6 +17,18 @@ PairSlots slots_of(const LawStep<Law>& law, const std::uint32_t* index, std::siz
   else return {nullptr, index, base};
 }
 
+// A law's per-pair state for a block's lanes (none for a law without state).
+template <class Law, bool = keeps_pair_state<Law>>
+struct LawLanesOf {
+  using type = NoPairState;
+};
+template <class Law>
+struct LawLanesOf<Law, true> {
+  using type = typename Law::template Lanes<kPairBlock>;
+};
+template <class Law>
+using LawLanes = typename LawLanesOf<Law>::type;
+
 // Evaluates the touching pairs among (i[k], j[k]), k in [begin, end), block by
 // block and hands each to write(block, forces, lane); returns the contacts
 // after the evaluation (for a law without state, the pairs that touch; with
@@ -29,11 +41,12 @@ std::size_t each_contact(const GrainArrays& grains, const UniformPair* uniform, 
   ContactBlock in;
   BlockForces b;
   std::size_t contacts = 0;
+  [[maybe_unused]] LawLanes<Law> lanes;
   for (std::size_t next = begin; next < end;) {
     if constexpr (keeps_pair_state<Law>) {
       next = gather_contacts(grains, uniform, i, j, next, end, slots, in);
-      contacts += static_cast<std::size_t>(
-          evaluate_with_state(law.law, uniform, in, law.history.flags(), law.history.states(), law.dt, b));
+      contacts += static_cast<std::size_t>(evaluate_with_state(law.law, uniform, in, law.history.flags(),
+                                                               law.history.states(), law.dt, lanes, b));
     } else {
       next = gather_contacts(grains, uniform, i, j, next, end, in);
       evaluate_contacts(law.law, uniform, in, b);
@@ -53,6 +66,35 @@ ContactGeometry periodic_geometry(const Particles& p, const PeriodicPair& q, con
 
 PairInertia inertia_of(const Particles& p, std::uint32_t i, std::uint32_t j) {
   return PairInertia::of(p.inv_mass[i], p.inv_mass[j], p.inv_inertia[i], p.inv_inertia[j]);
+}
+
+// Appends grains i and j with separation d (x_i - x_j, shifted across the
+// periodic boundary) to the block as gather_contacts would (the radii and
+// pair inertia for grains that differ).
+void add_lane(ContactBlock& in, const Particles& p, std::uint32_t i, std::uint32_t j, const Vec3& d, bool unlike) {
+  const int m = in.count++;
+  in.i[m] = i;
+  in.j[m] = j;
+  in.dx[m] = d.x;
+  in.dy[m] = d.y;
+  in.dz[m] = d.z;
+  const Vec3 dv = p.velocity[i] - p.velocity[j];
+  in.dvx[m] = dv.x;
+  in.dvy[m] = dv.y;
+  in.dvz[m] = dv.z;
+  in.wix[m] = p.spin[i].x;
+  in.wiy[m] = p.spin[i].y;
+  in.wiz[m] = p.spin[i].z;
+  in.wjx[m] = p.spin[j].x;
+  in.wjy[m] = p.spin[j].y;
+  in.wjz[m] = p.spin[j].z;
+  if (unlike) {
+    in.ri[m] = p.radius[i];
+    in.rj[m] = p.radius[j];
+    const PairInertia pair = inertia_of(p, i, j);
+    in.mass[m] = pair.mass;
+    in.inertia[m] = pair.inertia;
+  }
 }
 
 }  // namespace
@@ -219,25 +261,37 @@ void PartForces::evaluate_faces(std::size_t begin, std::size_t end, const Partic
 template <class Law>
 void PartForces::evaluate_periodic_ahead(int t, const Particles& p, const LawStep<Law>& law) {
   if constexpr (keeps_pair_state<Law>) {
+    // Through the same block evaluation as the listed pairs (the same bits
+    // for the same pair): the part's periodic pairs that touch or are formed,
+    // gathered with their shifted separations, kPairBlock at a time.
     const ForcePart& part = schedule_.part(t);
     unsigned char* flags = law.history.flags();
-    for (std::size_t k = 0; k < part.periodic.size(); ++k) {
-      const PeriodicPair& q = part.periodic[k];
-      if (!q.write_i) continue;
-      const std::uint32_t s = law.history.periodic_slot(t, k);
-      const std::size_t r = s - law.history.periodic_first();
-      const Vec3 d = p.position[q.i] - p.position[q.j] - q.shift;
-      const double reach = p.radius[q.i] + p.radius[q.j];
-      const double d2 = norm2(d);
-      bool formed = (flags[s] & kSlotFormed) != 0;
-      periodic_result_[r] = ContactForces{};
-      periodic_contact_[r] = 0;
-      if (!(d2 < reach * reach) && !formed) continue;
-      periodic_result_[r] = law.law.evaluate(
-          periodic_geometry(p, q, d, std::sqrt(d2), p.velocity.data(), p.spin.data()), inertia_of(p, q.i, q.j),
-          law.dt, formed, law.history.states()[s]);
-      flags[s] = static_cast<unsigned char>((formed ? kSlotFormed : 0) | kSlotLossPending);
-      periodic_contact_[r] = formed ? 1 : 0;
+    const UniformPair* uniform = uniform_ ? &*uniform_ : nullptr;
+    ContactBlock in;
+    BlockForces b;
+    LawLanes<Law> lanes;
+    for (std::size_t k = 0; k < part.periodic.size();) {
+      in.count = 0;
+      for (; k < part.periodic.size() && in.count < kPairBlock; ++k) {
+        const PeriodicPair& q = part.periodic[k];
+        if (!q.write_i) continue;
+        const std::uint32_t s = law.history.periodic_slot(t, k);
+        const std::size_t r = s - law.history.periodic_first();
+        periodic_result_[r] = ContactForces{};
+        periodic_contact_[r] = 0;
+        const Vec3 d = p.position[q.i] - p.position[q.j] - q.shift;
+        const double reach = p.radius[q.i] + p.radius[q.j];
+        if (!(norm2(d) < reach * reach) && !(flags[s] & kSlotFormed)) continue;
+        add_lane(in, p, q.i, q.j, d, uniform == nullptr);
+        in.slot[in.count - 1] = s;
+        in.pair[in.count - 1] = static_cast<std::uint32_t>(r);
+      }
+      evaluate_with_state(law.law, uniform, in, flags, law.history.states(), law.dt, lanes, b);
+      for (int m = 0; m < in.count; ++m) {
+        periodic_result_[in.pair[m]] = {Vec3{b.fx[m], b.fy[m], b.fz[m]}, Vec3{b.tix[m], b.tiy[m], b.tiz[m]},
+                                        Vec3{b.tjx[m], b.tjy[m], b.tjz[m]}};
+        periodic_contact_[in.pair[m]] = (flags[in.slot[m]] & kSlotFormed) ? 1 : 0;
+      }
     }
   }
 }

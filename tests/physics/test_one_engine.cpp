@@ -124,7 +124,11 @@ TEST(OneEngine, AContactAcrossThePeriodicBoundaryHoldsApart) {
   const Vec3 di = inside.particles().position[0] - inside.particles().position[1];
   EXPECT_LT(norm(da - di), 1e-9 * r);
   EXPECT_LT(norm(across.particles().spin[0] - inside.particles().spin[0]), 1e-6 * norm(inside.particles().spin[0]));
-  EXPECT_NEAR(across.dissipated().total(), inside.dissipated().total(), 1e-9 * std::abs(inside.dissipated().total()));
+  // The two dimers' coordinates round differently (near the faces against
+  // the box's middle), and the springs' yields book energy as differences of
+  // spring energies (before less after, every step at these spins): the
+  // booked totals differ by about 1.5e-9 of their sum after 600 steps.
+  EXPECT_NEAR(across.dissipated().total(), inside.dissipated().total(), 1e-8 * std::abs(inside.dissipated().total()));
 }
 
 }  // namespace
