@@ -19,7 +19,12 @@
 //   - `kAlwaysBooksLosses`: whether its bookkeeping of losses by mechanism is
 //     part of its evaluation (otherwise output.energy_by_mechanism decides);
 //   - `bind_time_step(dt)`: the integrator's time step, handed to the law
-//     once before it evaluates (a law that derives rates from dt does so there).
+//     once before it evaluates (a law that derives rates from dt does so there);
+//   - a law with state also: `Lanes<B>`, its state for a block of B contacts
+//     as a structure of arrays (load, store, copy a lane), `pair_constants(R_red)`,
+//     and `evaluate_lane` / `work_lost_lane` on lane k without branches, so
+//     that the engine's loop over a block's lanes vectorizes
+//     (engine/contact_kernel.hpp, evaluate_with_state, work_lost_with_state);
 // and gives for a pair, from its ContactGeometry (contact/geometry.hpp):
 //   - the force on i and the torques on i and j (ContactForces; on j the force
 //     is minus that on i);

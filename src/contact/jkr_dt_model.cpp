@@ -73,18 +73,9 @@ ContactForces JkrSpringsModel::evaluate(const ContactGeometry& g, const PairIner
 }
 
 Dissipation JkrSpringsModel::work_lost(const ContactGeometry& g, const JkrSpringsContact& c, double dt) const {
-  Dissipation lost;
-  // The damping force f n on i does work f n . (v_i - v_j) = -f d(delta)/dt.
-  lost.damping = c.damping_force * g.overlap_rate * dt;
-  if (springs_on_) {
-    const dominik_tielens::Params sp = springs(scales(g.reduced_radius), g.reduced_radius);
-    const dominik_tielens::SpringLoads l =
-        dominik_tielens::loads_by_spring(c.springs, sp, g.normal, g.distance, g.radius_i, g.radius_j, g.reduced_radius);
-    lost.sliding = -l.sliding.power(g.relative_velocity, g.spin_i, g.spin_j) * dt;
-    lost.rolling = -l.rolling.power(g.relative_velocity, g.spin_i, g.spin_j) * dt;
-    lost.twisting = -l.twisting.power(g.relative_velocity, g.spin_i, g.spin_j) * dt;
-  }
-  return lost;
+  JkrSpringsLanes<1> lane;
+  lane.load(0, c, true);
+  return work_lost_lane(g, pair_constants(g.reduced_radius), dt, lane, 0);
 }
 
 dominik_tielens::SpringEnergies JkrSpringsModel::spring_energies(const ContactGeometry& g, const JkrSpringsContact& c) const {

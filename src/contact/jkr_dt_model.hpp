@@ -70,6 +70,7 @@ struct JkrSpringsLanes {
     stored_sliding[k] = e.sliding;
     stored_rolling[k] = e.rolling;
     stored_twisting[k] = e.twisting;
+    damping_force[k] = is_formed ? c.damping_force : 0.0;
   }
   // Lane k back into contact c (its springs only while formed); whether it is formed.
   bool store(int k, JkrSpringsContact& c) const {
@@ -89,7 +90,8 @@ struct JkrSpringsLanes {
   }
   // Lane `to` repeats lane `from`'s state (the padding of a block).
   void copy(int from, int to) {
-    for (double* a : {formed, pix, piy, piz, pjx, pjy, pjz, twist, stored_sliding, stored_rolling, stored_twisting})
+    for (double* a :
+         {formed, pix, piy, piz, pjx, pjy, pjz, twist, stored_sliding, stored_rolling, stored_twisting, damping_force})
       a[to] = a[from];
   }
 
@@ -168,8 +170,16 @@ class JkrSpringsModel {
   // evaluated at x(t + dt) (this step's second, the next step's first)
   // change the kinetic energy by exactly F . v(t + dt) dt in all; the booked
   // sum differs from the kinetic energy's change by the half kicks at a
-  // run's two ends, bounded (about F v dt / 2 a contact).
+  // run's two ends, bounded (about F v dt / 2 a contact). The one-contact
+  // form of work_lost_lane.
   Dissipation work_lost(const ContactGeometry& full_step, const JkrSpringsContact& contact, double dt) const;
+
+  // The same for the formed contact in lane k of a block (its springs and
+  // damping force as JkrSpringsLanes::load gives them), with the pair's
+  // constants c; no branches.
+  template <class Block>
+  Dissipation work_lost_lane(const ContactGeometry& full_step, const PairConstants& c, double dt, const Block& lanes,
+                             int k) const;
 
   // The losses of a contact that breaks at geometry g: JKR's U at the break
   // (0.0889 F_c delta_c) and its springs' energy now, as breaking, and each
@@ -290,6 +300,25 @@ ContactForces JkrSpringsModel::evaluate_lane(const ContactGeometry& g, const Pai
   l.stored_twisting[k] = now.twisting;
   const Vec3 none{};
   return {select(formed, f.force_i, none), select(formed, f.torque_i, none), select(formed, f.torque_j, none)};
+}
+
+template <class Block>
+Dissipation JkrSpringsModel::work_lost_lane(const ContactGeometry& g, const PairConstants& c, double dt,
+                                            const Block& l, int k) const {
+  namespace dtl = dominik_tielens;
+  Dissipation lost;
+  // The damping force f n on i does work f n . (v_i - v_j) = -f d(delta)/dt.
+  lost.damping = l.damping_force[k] * g.overlap_rate * dt;
+  const dtl::State springs = l.springs(k);
+  const dtl::Displacements d = dtl::displacements(springs, g.normal, g.radius_i, g.radius_j, g.reduced_radius);
+  const dtl::Loads sliding = dtl::sliding_loads(springs, c.springs, d, g.distance, g.radius_i, g.radius_j);
+  const dtl::Loads rolling = dtl::rolling_loads(springs, c.springs, d, g.reduced_radius);
+  const dtl::Loads twisting = dtl::twisting_loads(c.springs, d, g.normal);
+  const bool on = springs_ != 0.0;
+  lost.sliding = on ? -sliding.power(g.relative_velocity, g.spin_i, g.spin_j) * dt : 0.0;
+  lost.rolling = on ? -rolling.power(g.relative_velocity, g.spin_i, g.spin_j) * dt : 0.0;
+  lost.twisting = on ? -twisting.power(g.relative_velocity, g.spin_i, g.spin_j) * dt : 0.0;
+  return lost;
 }
 
 // The JKR equilibrium scales of two like grains of the material (R_red = R_g / 2).

@@ -14,6 +14,7 @@
 
 #include "contact/contact_law.hpp"
 #include "contact/contact_model.hpp"
+#include "contact/dissipation.hpp"
 #include "state/particles.hpp"
 
 namespace dustsim {
@@ -195,6 +196,57 @@ int evaluate_with_state(const Law& law, const UniformPair* uniform, ContactBlock
     held += formed ? 1 : 0;
   }
   return held;
+}
+
+template <bool Uniform, class Law, class Lanes, class Constants>
+inline void work_lost_lane(const Law& law, const UniformPair& u, const Constants& uniform_constants,
+                           const ContactBlock& __restrict in, const Lanes& __restrict lanes, double dt,
+                           BlockLosses& __restrict out, int k) {
+  const PairRadii radii = Uniform ? u.radii : PairRadii::of(in.ri[k], in.rj[k]);
+  const ContactGeometry g = block_geometry(in, in, radii, k);
+  Dissipation lost;
+  if constexpr (Uniform) lost = law.work_lost_lane(g, uniform_constants, dt, lanes, k);
+  else lost = law.work_lost_lane(g, law.pair_constants(radii.reduced_radius), dt, lanes, k);
+  out.damping[k] = lost.damping;
+  out.sliding[k] = lost.sliding;
+  out.rolling[k] = lost.rolling;
+  out.twisting[k] = lost.twisting;
+}
+
+// Flattened, as evaluate_state_lanes.
+template <bool Uniform, class Law, class Lanes>
+[[gnu::flatten]] void work_lost_lanes(const Law& model, const UniformPair& uniform, const ContactBlock& in,
+                                      const Lanes& lanes, int count, double dt, BlockLosses& out) {
+  const Law law = model;
+  const UniformPair u = uniform;
+  const auto constants = law.pair_constants(u.radii.reduced_radius);
+#pragma omp simd
+  for (int k = 0; k < count; ++k) work_lost_lane<Uniform>(law, u, constants, in, lanes, dt, out, k);
+}
+
+// The rest of a step's losses (Law::work_lost_lane) of the block's formed
+// contacts, gathered at the full-step velocities with their slots: each
+// slot's state loaded into a lane, every lane evaluated (vectorized), their
+// sum in lane order. Pads `in` (pad_block).
+template <class Law>
+Dissipation work_lost_with_state(const Law& law, const UniformPair* uniform, ContactBlock& in,
+                                 const typename Law::PairState* states, double dt,
+                                 typename Law::template Lanes<kPairBlock>& lanes) {
+  if (in.count == 0) return {};
+  for (int k = 0; k < in.count; ++k) lanes.load(k, states[in.slot[k]], true);
+  const int padded = pad_block(in, uniform != nullptr);
+  for (int k = in.count; k < padded; ++k) lanes.copy(0, k);
+  BlockLosses out;
+  if (uniform) work_lost_lanes<true>(law, *uniform, in, lanes, padded, dt, out);
+  else work_lost_lanes<false>(law, UniformPair{}, in, lanes, padded, dt, out);
+  Dissipation sum;
+  for (int k = 0; k < in.count; ++k) {
+    sum.damping += out.damping[k];
+    sum.sliding += out.sliding[k];
+    sum.rolling += out.rolling[k];
+    sum.twisting += out.twisting[k];
+  }
+  return sum;
 }
 
 // The contact law for the block's block.count contacts (lanes up to the next

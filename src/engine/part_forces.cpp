@@ -69,25 +69,26 @@ PairInertia inertia_of(const Particles& p, std::uint32_t i, std::uint32_t j) {
 }
 
 // Appends grains i and j with separation d (x_i - x_j, shifted across the
-// periodic boundary) to the block as gather_contacts would (the radii and
-// pair inertia for grains that differ).
-void add_lane(ContactBlock& in, const Particles& p, std::uint32_t i, std::uint32_t j, const Vec3& d, bool unlike) {
+// periodic boundary) and velocities and spins from v, w to the block as
+// gather_contacts would (the radii and pair inertia for grains that differ).
+void add_lane(ContactBlock& in, const Particles& p, const Vec3* v, const Vec3* w, std::uint32_t i, std::uint32_t j,
+              const Vec3& d, bool unlike) {
   const int m = in.count++;
   in.i[m] = i;
   in.j[m] = j;
   in.dx[m] = d.x;
   in.dy[m] = d.y;
   in.dz[m] = d.z;
-  const Vec3 dv = p.velocity[i] - p.velocity[j];
+  const Vec3 dv = v[i] - v[j];
   in.dvx[m] = dv.x;
   in.dvy[m] = dv.y;
   in.dvz[m] = dv.z;
-  in.wix[m] = p.spin[i].x;
-  in.wiy[m] = p.spin[i].y;
-  in.wiz[m] = p.spin[i].z;
-  in.wjx[m] = p.spin[j].x;
-  in.wjy[m] = p.spin[j].y;
-  in.wjz[m] = p.spin[j].z;
+  in.wix[m] = w[i].x;
+  in.wiy[m] = w[i].y;
+  in.wiz[m] = w[i].z;
+  in.wjx[m] = w[j].x;
+  in.wjy[m] = w[j].y;
+  in.wjz[m] = w[j].z;
   if (unlike) {
     in.ri[m] = p.radius[i];
     in.rj[m] = p.radius[j];
@@ -188,18 +189,25 @@ void PartForces::book_stateful(int t, const Particles& p, const LawStep<Law>& la
   const ForcePart& part = schedule_.part(t);
   unsigned char* flags = law.history.flags();
   typename Law::PairState* states = law.history.states();
+  const UniformPair* uniform = uniform_ ? &*uniform_ : nullptr;
   // Slot s of pair (i, j) with separation d: what its evaluation lost, and
-  // for a contact still formed the work of its loads at the full-step velocities.
+  // for a contact still formed the work of its loads at the full-step
+  // velocities, kPairBlock contacts at a time.
+  ContactBlock formed;
+  formed.count = 0;
+  LawLanes<Law> lanes;
+  const auto work = [&] {
+    lost += work_lost_with_state(law.law, uniform, formed, states, law.dt, lanes);
+    formed.count = 0;
+  };
   const auto book = [&](std::uint32_t s, std::uint32_t i, std::uint32_t j, const Vec3& d) {
     if (!(flags[s] & kSlotLossPending)) return;
     flags[s] = static_cast<unsigned char>(flags[s] & kSlotFormed);
-    Dissipation pair = states[s].lost;
-    if (flags[s] & kSlotFormed) {
-      const ContactGeometry g = make_contact_geometry(d, norm(d), p.radius[i], p.radius[j], full_velocity_[i],
-                                                      full_velocity_[j], full_spin_[i], full_spin_[j]);
-      pair += law.law.work_lost(g, states[s], law.dt);
-    }
-    lost += pair;
+    lost += states[s].lost;
+    if (!(flags[s] & kSlotFormed)) return;
+    add_lane(formed, p, full_velocity_.data(), full_spin_.data(), i, j, d, uniform == nullptr);
+    formed.slot[formed.count - 1] = s;
+    if (formed.count == kPairBlock) work();
   };
   const std::size_t both = law.history.both_first(t);
   for (std::size_t k = 0; k < part.both.size(); ++k)
@@ -212,6 +220,7 @@ void PartForces::book_stateful(int t, const Particles& p, const LawStep<Law>& la
     const PeriodicPair& q = part.periodic[k];
     if (q.write_i) book(law.history.periodic_slot(t, k), q.i, q.j, p.position[q.i] - p.position[q.j] - q.shift);
   }
+  work();
 }
 
 void PartForces::complete(int t, ForceSlice out) const {
@@ -282,7 +291,7 @@ void PartForces::evaluate_periodic_ahead(int t, const Particles& p, const LawSte
         const Vec3 d = p.position[q.i] - p.position[q.j] - q.shift;
         const double reach = p.radius[q.i] + p.radius[q.j];
         if (!(norm2(d) < reach * reach) && !(flags[s] & kSlotFormed)) continue;
-        add_lane(in, p, q.i, q.j, d, uniform == nullptr);
+        add_lane(in, p, p.velocity.data(), p.spin.data(), q.i, q.j, d, uniform == nullptr);
         in.slot[in.count - 1] = s;
         in.pair[in.count - 1] = static_cast<std::uint32_t>(r);
       }
