@@ -1,7 +1,7 @@
 // Micro-benchmarks of the engine's pieces, so regressions show:
 //   BM_Step            one time step of a bound cubic solid (force kernel, integration, checks)
 //   BM_CollisionStep   one time step of two grown porous clusters in contact (the reference set-up)
-//   BM_CollisionStepJkrDt   the same under the jkr-dt law (per-contact history, pair by pair)
+//   BM_CollisionStepJkrDt   the same under the jkr-dt law (per-contact history), at 1 and 2 threads
 //   BM_ContactKernel   the block contact kernel alone over a collision's listed pairs
 //   BM_NeighborBuild   a Verlet-list build; BM_SpatialOrder the Morton sort
 //   BM_FindFragments, BM_LocalFillingFactors   the analysis of a collision state
@@ -10,6 +10,7 @@
 #include <benchmark/benchmark.h>
 
 #include <map>
+#include <utility>
 #include <random>
 
 #include "contact/derived_constants.hpp"
@@ -67,17 +68,17 @@ ModelSettings jkr_springs_settings() {
 // The same collision under the jkr-dt law: clusters bonded at its resting
 // overlap, advanced 4000 steps, then the simulation itself kept (a grain
 // state alone would drop the contacts' history).
-Simulation& jkr_springs_collision(int n) {
-  static std::map<int, Simulation> cache;
-  auto it = cache.find(n);
+Simulation& jkr_springs_collision(int n, int threads) {
+  static std::map<std::pair<int, int>, Simulation> cache;
+  auto it = cache.find({n, threads});
   if (it != cache.end()) return it->second;
   CollisionSpec spec;
   spec.grains = static_cast<std::size_t>(n);
   const ModelSettings s = jkr_springs_settings();
   const CollisionSetup setup = set_up_collision(silica(), spec, s);
-  Simulation sim(setup.particles, setup.box, JkrSpringsModel(silica(), s), {0.2e-6, 1});
+  Simulation sim(setup.particles, setup.box, JkrSpringsModel(silica(), s), {0.2e-6, threads});
   sim.run(4000);
-  return cache.emplace(n, std::move(sim)).first->second;
+  return cache.emplace(std::pair{n, threads}, std::move(sim)).first->second;
 }
 
 void report_grain_steps(benchmark::State& state, std::size_t steps_per_iteration, const Simulation& sim) {
@@ -107,12 +108,12 @@ void BM_CollisionStep(benchmark::State& state) {
 BENCHMARK(BM_CollisionStep)->Args({2000, 1})->Args({2000, 2})->UseRealTime()->Unit(benchmark::kMillisecond);
 
 void BM_CollisionStepJkrDt(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
-  Simulation& sim = jkr_springs_collision(n);
+  const int n = static_cast<int>(state.range(0)), threads = static_cast<int>(state.range(1));
+  Simulation& sim = jkr_springs_collision(n, threads);
   for (auto _ : state) sim.run(100);
   report_grain_steps(state, 100, sim);
 }
-BENCHMARK(BM_CollisionStepJkrDt)->Arg(2000)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CollisionStepJkrDt)->Args({2000, 1})->Args({2000, 2})->UseRealTime()->Unit(benchmark::kMillisecond);
 
 void BM_ContactKernel(benchmark::State& state) {
   const Particles& p = collision_state(2000);

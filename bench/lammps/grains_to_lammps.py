@@ -5,7 +5,7 @@
         [--steps 2000] [--material-json M.json] [--binsize 4e-6]
         [--sort-every 1000] [--sort-binsize 4e-6] [--thermo 1000]
         [--rolling sds|none] [--twisting sds|marshall|none] [--no-adhesion]
-        [--adhesion-style dmt|table]
+        [--adhesion-style dmt|table|jkr]
         [--liggghts OUT.lig [--restitution E]] [--dump FILE --dump-every K]
         [--print-mapping]
 
@@ -13,7 +13,9 @@ The data file uses `atom_style sphere` (id type diameter density x y z, then a
 Velocities section: id vx vy vz wx wy wz), type = origin + 1, positions folded
 into the periodic box [0, box)^3.  The input script uses `pair_style granular`
 with the DMT normal law, viscoelastic damping, a no-history tangential law and
-SDS rolling (and SDS or Marshall twisting), with every coefficient derived from
+SDS rolling (and SDS or Marshall twisting), or with --adhesion-style jkr the
+closest LAMMPS law to dustsim's jkr-dt (JKR, Mindlin, SDS rolling and
+twisting, all with contact history), with every coefficient derived from
 the dustsim material (silica preset unless --material-json gives the output of
 `dustsim material --json`).  The mapping, term by term, is in README.md next to
 this file; `--print-mapping` prints the numbers as JSON.
@@ -157,7 +159,27 @@ def mapping(mat, radius, density, dt, tangential_factor=0.5):
     lig_mu = f_slide_equ / f_hertz_equ
     # cdt rolling torque mu_r F_Hertz R_red (constant direction, no regularisation)
     lig_mu_r = D_r / (f_hertz_equ * R_red)
+    # jkr-dt (docs/model.md, "The jkr-dt law"): JKR with Wada et al. (2007)'s
+    # springs. LAMMPS jkr: F = 4 E* a^3 / (3 R) - 2 pi a^2 sqrt(4 gamma E* / (pi a)),
+    # the same JKR law with gamma the surface energy (pull-off 3 pi gamma R_red).
+    # Its springs yield where a Coulomb cap mu F_n0 is reached, F_n0 = |F_ne +
+    # 2 F_pulloff| (= 2 F_c at rest): each cap matched to Wada's critical
+    # displacement at equilibrium. Mindlin k_t = 8 G_eff a (NULL: from E, nu)
+    # is Wada's k_s = 8 G* a0 at a = a0; no tangential, rolling or twisting
+    # damping (Wada's springs have none); twisting sds with Wada's k_t.
+    a0 = (9.0 * math.pi * gamma * R_red ** 2 / M) ** (1.0 / 3.0)
+    f_c = 3.0 * math.pi * gamma * R_red
+    g_star = G / (2.0 * (2.0 - nu))
+    k_s = 8.0 * g_star * a0
+    zeta_crit = (2.0 - nu) * a0 / (16.0 * math.pi)
+    k_r = 4.0 * f_c / R_red
+    k_t = 16.0 / 3.0 * (G / 2.0) * a0 ** 3
+    phi_crit = 1.0 / (16.0 * math.pi)
     return {
+        "jkr_equilibrium_radius": a0, "jkr_pull_off_force": f_c,
+        "jkr_tangential_mu": k_s * zeta_crit / (2.0 * f_c),
+        "jkr_rolling_k": k_r, "jkr_rolling_mu": k_r * xi / (2.0 * f_c),
+        "jkr_twisting_k": k_t, "jkr_twisting_mu": k_t * phi_crit / (2.0 * f_c),
         "liggghts_cohesion_energy_density": k_coh,
         "liggghts_contact_area_equ": area_equ,
         "liggghts_coefficient_friction": lig_mu,
@@ -185,6 +207,11 @@ def pair_coeff_line(mp, twisting="sds", adhesion=True, rolling="sds", normal="dm
     """The pair_coeff line of pair granular. normal = "dmt" (cohesion inside
     pair granular) or "table" (hertz/material; adhesion from a table pair)."""
     coh = mp["cohesion"] if adhesion else 0.0
+    if normal == "jkr":
+        return (f"pair_coeff * * jkr {mp['E']:.17g} {mp['eta_n0']:.17g} {mp['poisson']:.17g} {coh:.17g} "
+                f"damping viscoelastic tangential mindlin NULL 0 {mp['jkr_tangential_mu']:.17g} "
+                f"rolling sds {mp['jkr_rolling_k']:.17g} 0 {mp['jkr_rolling_mu']:.17g} "
+                f"twisting sds {mp['jkr_twisting_k']:.17g} 0 {mp['jkr_twisting_mu']:.17g}")
     if normal == "table":
         mu_t, mu_R, mu_tw = (mp["table_tangential_mu"], mp["table_rolling_muR"],
                              mp["table_twisting_mu"])
@@ -268,7 +295,7 @@ def write_input(path, data_name, mp, args):
                  .replace("pair_coeff * * granular ", "pair_coeff * * "))
     else:
         L.append("pair_style granular")
-        L.append(pair_coeff_line(mp, args.twisting, not args.no_adhesion, args.rolling))
+        L.append(pair_coeff_line(mp, args.twisting, not args.no_adhesion, args.rolling, args.adhesion_style))
     L.append(f"timestep {mp['time_step']:.17g}")
     L.append(f"neighbor {args.skin:g} bin")
     L.append(f"neigh_modify delay 0 every 1 check yes binsize {args.binsize:g}")
@@ -351,9 +378,11 @@ def main():
     ap.add_argument("--tangential-factor", type=float, default=0.5,
                     help="LAMMPS tangential damping over dustsim's eta_t at delta_equ "
                          "(default 0.5; 1 is unstable in LAMMPS on compacted states)")
-    ap.add_argument("--adhesion-style", choices=("dmt", "table"), default="dmt",
+    ap.add_argument("--adhesion-style", choices=("dmt", "table", "jkr"), default="dmt",
                     help="dmt: cohesion inside pair granular (DMT); table: hertz/material "
-                         "plus a tabulated constant adhesion (pair_style hybrid/overlay)")
+                         "plus a tabulated constant adhesion (pair_style hybrid/overlay); "
+                         "jkr: the closest law to dustsim's jkr-dt (JKR, Mindlin, SDS rolling "
+                         "and twisting, with history)")
     ap.add_argument("--no-adhesion", action="store_true", help="cohesion 0 (validation)")
     ap.add_argument("--dump", help="also dump the atoms to this file")
     ap.add_argument("--dump-every", type=int, default=1000)

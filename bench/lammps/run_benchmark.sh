@@ -4,7 +4,7 @@
 #
 #   bench/lammps/run_benchmark.sh [N] [steps] [--repeats R] [--compacted]
 #       [--with-liggghts] [--out FILE] [--workdir DIR] [--cache DIR] [--fresh]
-#       [--binsize B] [--no-checks]
+#       [--binsize B] [--no-checks] [--law ringl2012|jkr-dt]
 #
 #   N        grains per cluster (default 7200: two clusters, 14,400 grains)
 #   steps    time steps per run (default 2000)
@@ -18,6 +18,10 @@
 #   --fresh          regenerate the cached states
 #   --binsize B      LAMMPS neighbour bin size in m (default 4e-6)
 #   --no-checks      skip the untimed kinetic-energy comparison runs
+#   --law L          ringl2012 (default: dustsim's reference law against LAMMPS
+#                    dmt and hertz+table) or jkr-dt (dustsim's jkr-dt against
+#                    LAMMPS jkr + mindlin + sds rolling and twisting, both with
+#                    contact history, on clusters bonded at the JKR resting overlap)
 #
 # Installs the Debian packages lammps (and time, liggghts) when missing; if
 # LAMMPS cannot be installed it prints SKIPPED and exits 0.
@@ -39,6 +43,7 @@ CACHE=/tmp/dustsim-lammps-bench-cache
 FRESH=0
 BINSIZE=4e-6
 CHECKS=1
+LAW=ringl2012
 npos=0
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -51,7 +56,8 @@ while [ $# -gt 0 ]; do
     --fresh) FRESH=1; shift ;;
     --binsize) BINSIZE=$2; shift 2 ;;
     --no-checks) CHECKS=0; shift ;;
-    -h|--help) sed -n '2,23p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --law) LAW=$2; shift 2 ;;
+    -h|--help) sed -n '2,27p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) echo "unknown option $1 (see --help)" >&2; exit 2 ;;
     *)
       if ! [[ "$1" =~ ^[0-9]+$ ]]; then echo "expected a number, got '$1'" >&2; exit 2; fi
@@ -65,6 +71,11 @@ for v in N STEPS REPEATS; do
 done
 
 say() { echo "[benchmark] $*" >&2; }
+case $LAW in
+  ringl2012) LAW_SET=(); LMP_CODES=(lammps-dmt lammps-table) ;;
+  jkr-dt) LAW_SET=(--set model.contact=jkr-dt); LMP_CODES=(lammps-jkr) ;;
+  *) echo "--law: '$LAW' is not a law the benchmark maps (ringl2012 or jkr-dt)" >&2; exit 2 ;;
+esac
 
 # ---------------------------------------------------------------- packages
 APT_UPDATED=0
@@ -145,11 +156,11 @@ trap cleanup EXIT
 "$DUSTSIM" material --json > "$WORK/material.json"
 
 make_state() {  # name t_end -> path of the state file
-  local name=$1 tend=$2 f="$CACHE/$1-n$N.grains"
+  local name=$1 tend=$2 f="$CACHE/$1-n$N${LAW_SET:+-$LAW}.grains"
   if [ $FRESH = 1 ] || [ ! -s "$f" ]; then
     say "making the $name state: dustsim collide --set n=$N --set v=5 --set t_end=$tend"
     local tmp="$WORK/collide-$name"
-    "$DUSTSIM" collide --set n="$N" --set t_end="$tend" --set run.stop_when_settled=false --set v=5 "${UNCLIPPED[@]}" --out "$tmp" --quiet >/dev/null
+    "$DUSTSIM" collide --set n="$N" --set t_end="$tend" --set run.stop_when_settled=false --set v=5 "${UNCLIPPED[@]}" "${LAW_SET[@]}" --out "$tmp" --quiet >/dev/null
     if [ "$name" = initial ]; then cp "$tmp/initial.grains" "$f.tmp"; else cp "$tmp/final.grains" "$f.tmp"; fi
     mv "$f.tmp" "$f"
     rm -rf "$tmp"
@@ -175,6 +186,10 @@ for s in "${STATES[@]}"; do
   "$PY" "$HERE/grains_to_lammps.py" "${STATE_FILE[$s]}" --data "$WORK/$s.data" \
     --input "$WORK/$s.table.in" --steps "$STEPS" --material-json "$WORK/material.json" \
     --binsize "$BINSIZE" --sort-binsize "$BINSIZE" --adhesion-style table
+  # jkr-dt's closest LAMMPS law (README.md, "The jkr-dt law")
+  "$PY" "$HERE/grains_to_lammps.py" "${STATE_FILE[$s]}" --data "$WORK/$s.data" \
+    --input "$WORK/$s.jkr.in" --steps "$STEPS" --material-json "$WORK/material.json" \
+    --binsize "$BINSIZE" --sort-binsize "$BINSIZE" --adhesion-style jkr
 done
 
 # ---------------------------------------------------------------- runs
@@ -196,9 +211,9 @@ run_dustsim() {  # state threads rep
   local s=$1 t=$2 rep=$3 out="$WORK/ds.json" tf="$WORK/time.ds"
   rm -f "$tf"
   if [ -n "$TIME" ]; then
-    $TIME -v -o "$tf" "$DUSTSIM" run "${STATE_FILE[$s]}" --steps "$STEPS" --set threads="$t" "${UNCLIPPED[@]}" --json > "$out"
+    $TIME -v -o "$tf" "$DUSTSIM" run "${STATE_FILE[$s]}" --steps "$STEPS" --set threads="$t" "${UNCLIPPED[@]}" "${LAW_SET[@]}" --json > "$out"
   else
-    "$DUSTSIM" run "${STATE_FILE[$s]}" --steps "$STEPS" --set threads="$t" "${UNCLIPPED[@]}" --json > "$out"
+    "$DUSTSIM" run "${STATE_FILE[$s]}" --steps "$STEPS" --set threads="$t" "${UNCLIPPED[@]}" "${LAW_SET[@]}" --json > "$out"
   fi
   local vals
   vals=$("$PY" -c 'import json,sys; j=json.load(open(sys.argv[1])); print(j["grain_steps_per_second"], j["seconds"], j["grains"])' "$out")
@@ -210,6 +225,7 @@ input_of() {  # code state -> "executable input"
   case $1 in
     lammps-dmt) echo "lmp $2.in" ;;
     lammps-table) echo "lmp $2.table.in" ;;
+    lammps-jkr) echo "lmp $2.jkr.in" ;;
     liggghts) echo "liggghts $2.lig" ;;
   esac
 }
@@ -219,7 +235,7 @@ ke_ratio() {  # log: kinetic energy at the last thermo step over the first
        /^Loop time/ {h = 0} END {if (first + 0 > 0) printf "%.6g", last / first; else print "nan"}' "$1"
 }
 
-run_lmp() {  # code(lammps-dmt|lammps-table|liggghts) state ranks rep
+run_lmp() {  # code(lammps-dmt|lammps-table|lammps-jkr|liggghts) state ranks rep
   local code=$1 s=$2 r=$3 rep=$4 exe inp log
   log="$WORK/$code.log"
   read -r exe inp <<< "$(input_of "$code" "$s")"
@@ -262,11 +278,11 @@ for s in "${STATES[@]}"; do
     say "state $s, round $rep of $REPEATS"
     run_dustsim "$s" 1 "$rep"
     run_dustsim "$s" 2 "$rep"
-    for code in lammps-dmt lammps-table; do
+    for code in "${LMP_CODES[@]}"; do
       run_lmp $code "$s" 1 "$rep"
       if [ $LMP2_MODE != none ]; then run_lmp $code "$s" 2 "$rep"; fi
     done
-    if [ $WITH_LIGGGHTS = 1 ]; then
+    if [ $WITH_LIGGGHTS = 1 ] && [ $LAW = ringl2012 ]; then
       run_lmp liggghts "$s" 1 "$rep"
       if [ $LMP2_MODE = mpi ]; then run_lmp liggghts "$s" 2 "$rep"; fi
     fi
@@ -280,7 +296,7 @@ echo "state,code,translational,rotational" > "$KE"
 if [ $CHECKS = 1 ]; then
   for s in "${STATES[@]}"; do
     say "kinetic-energy check, state $s"
-    "$DUSTSIM" run "${STATE_FILE[$s]}" --steps "$STEPS" --set threads=1 "${UNCLIPPED[@]}" --out "$WORK/ds-final.grains" >/dev/null
+    "$DUSTSIM" run "${STATE_FILE[$s]}" --steps "$STEPS" --set threads=1 "${UNCLIPPED[@]}" "${LAW_SET[@]}" --out "$WORK/ds-final.grains" >/dev/null
     "$PY" - "$WORK/ds-final.grains" "$s" >> "$KE" <<'EOF'
 import json, math, sys
 et = er = 0.0
@@ -295,8 +311,8 @@ with open(sys.argv[1]) as f:
         et += 0.5 * m * sum(x * x for x in v); er += 0.5 * I * sum(x * x for x in w)
 print(f"{sys.argv[2]},dustsim,{et!r},{er!r}")
 EOF
-    for code in lammps-dmt lammps-table liggghts; do
-      if [ $code = liggghts ] && [ $WITH_LIGGGHTS = 0 ]; then continue; fi
+    for code in "${LMP_CODES[@]}" liggghts; do
+      if [ $code = liggghts ] && { [ $WITH_LIGGGHTS = 0 ] || [ $LAW != ringl2012 ]; }; then continue; fi
       read -r exe inp <<< "$(input_of "$code" "$s")"
       (cd "$WORK" && "$exe" -in "$inp" -log "$WORK/ke-$code.log" -screen none) >/dev/null 2>&1 || true
       awk -v s="$s" -v c="$code" -v n="$STEPS" '$1 == n && NF == 5 && $2 ~ /^[0-9.e+-]+$/ {l = $0}
@@ -307,7 +323,7 @@ fi
 T1=$(date +%s)
 
 # ---------------------------------------------------------------- table
-LMP_VERSION=$(awk 'NR==1 {print; exit}' "$WORK/lammps-table.log" 2>/dev/null || true)
+LMP_VERSION=$(awk 'NR==1 {print; exit}' "$WORK/${LMP_CODES[0]}.log" 2>/dev/null || true)
 LIG_VERSION=""
 if [ $WITH_LIGGGHTS = 1 ]; then
   LIG_VERSION=$(awk 'NR==1 {print; exit}' "$WORK/liggghts.log" 2>/dev/null || true)
@@ -337,11 +353,11 @@ for r in rows:
     groups.setdefault((r["code"], int(r["threads"]), r["state"]), []).append(r)
 good = {k: [r for r in v if r["code"] == "dustsim" or not blew_up(r)] for k, v in groups.items()}
 med = {k: statistics.median(float(r["grain_steps_per_second"]) for r in v) for k, v in good.items() if v}
-order = {"dustsim": 0, "lammps-dmt": 1, "lammps-table": 2, "liggghts": 3}
+order = {"dustsim": 0, "lammps-dmt": 1, "lammps-table": 2, "lammps-jkr": 3, "liggghts": 4}
 states = ["initial", "compacted"]
 keys = sorted(groups, key=lambda k: (states.index(k[2]), k[1], order[k[0]]))
-name = {"dustsim": "dustsim", "lammps-dmt": "LAMMPS dmt", "lammps-table": "LAMMPS hertz+table",
-        "liggghts": "LIGGGHTS"}
+name = {"dustsim": "dustsim $LAW", "lammps-dmt": "LAMMPS dmt", "lammps-table": "LAMMPS hertz+table",
+        "lammps-jkr": "LAMMPS jkr+mindlin", "liggghts": "LIGGGHTS"}
 lines = []
 lines.append("# dustsim vs LAMMPS speed benchmark")
 lines.append("")
@@ -353,7 +369,13 @@ lines.append("- LAMMPS at 2 ranks: ${LMP2_MODE} (${MPI_DESC}); dustsim at 2: Ope
 lines.append("- load average at start / end: $LOAD_START / $LOAD_END; wall time $((T1 - T0)) s")
 lines.append("- grain-steps/s: dustsim's own report (loop time); LAMMPS/LIGGGHTS: atoms x steps / 'Loop time'")
 lines.append("- peak memory: /usr/bin/time 'Maximum resident set size', summed over ranks")
-lines.append("- LAMMPS dmt: pair granular dmt + damping viscoelastic + tangential linear_nohistory + "
+if "$LAW" == "jkr-dt":
+    lines.append("- dustsim jkr-dt (--set model.contact=jkr-dt) on clusters bonded at the JKR resting overlap; "
+                 "LAMMPS jkr+mindlin: pair granular jkr + damping viscoelastic + tangential mindlin + "
+                 "rolling sds + twisting sds, with contact history, each spring's cap matched to "
+                 "Wada et al.'s critical displacement at equilibrium (README.md, 'The jkr-dt law')")
+else:
+  lines.append("- LAMMPS dmt: pair granular dmt + damping viscoelastic + tangential linear_nohistory + "
              "rolling sds + twisting sds. LAMMPS hertz+table: the same law with hertz/material in "
              "pair granular and the constant adhesion as pair table (hybrid/overlay). With dmt this "
              "LAMMPS version caps the friction with an uninitialised variable (see README.md) and "
