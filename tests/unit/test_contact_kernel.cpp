@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <numbers>
 #include <random>
 #include <set>
 
+#include "contact/jkr_dt_model.hpp"
 #include "engine/contact_kernel.hpp"
 #include "engine/force_schedule.hpp"
 #include "engine/spatial_order.hpp"
@@ -126,6 +128,142 @@ TEST(ContactKernel, MatchesReferenceLawWithEverySwitch) {
 }
 
 // A full block stops the gathering; the next call resumes where it stopped.
+// The jkr-dt law on the kernel's lanes (evaluate_with_state, then
+// work_lost_with_state) against its one-contact form (JkrSpringsModel::evaluate,
+// work_lost), contact by contact, over random pairs in every case a lane can
+// be in: a contact forming (touching, not formed), formed and holding (its
+// springs stretched at random, so that some yield) and breaking (formed,
+// pulled past -delta_c); a pair apart and not formed is not gathered, and
+// enters lanes only as the padding. Both paths run the same evaluate_lane:
+// what is tested is the lanes' load, store and padding, the slots, and the
+// vector loop against scalar code (the law itself: test_jkr.cpp,
+// test_dt_springs.cpp, tests/physics/test_jkr_dt_pair.cpp). Tolerance: the same inline
+// arithmetic, rounded differently only where the compiler fuses a multiply
+// and an add in one but not the other (as for the reference law above); the
+// forces and torques to 1e-12 of the pair's largest component, the springs'
+// pointers to 1e-12, the booked energies, differences of spring energies
+// (their yields), to 1e-9 of the pair's largest stored energy.
+void check_jkr_lanes(bool unlike, std::uint64_t seed) {
+  ModelSettings settings;
+  settings.contact = kJkrSpringsLaw;
+  const Material m = silica();
+  const JkrSpringsModel law(m, settings);
+  const RandomPairs pairs = random_pairs(3 * kPairBlock, unlike, seed);
+  const Particles& p = pairs.grains;
+  const std::size_t n = pairs.i.size();
+  const auto uniform = UniformPair::detect(p);
+  std::mt19937_64 rng(seed + 100);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), unit(0.0, 1.0);
+  // Slot k is pair k's: half formed, with pointers tilted off -n, +n by up
+  // to 3 zeta_crit / R and a twist up to 3 phi_crit.
+  std::vector<unsigned char> flags(n, 0);
+  std::vector<JkrSpringsContact> states(n);
+  const double tilt = 3.0 * (2.0 - m.poisson_ratio) * like_grain_scales(m).equilibrium_radius / (16.0 * std::numbers::pi) /
+                      m.grain_radius;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (unit(rng) < 0.5) continue;
+    const Vec3 d = p.position[pairs.i[k]] - p.position[pairs.j[k]];
+    const Vec3 normal = d / norm(d);
+    const auto tilted = [&](const Vec3& v) {
+      const Vec3 t = v + tilt * Vec3{u(rng), u(rng), u(rng)};
+      return t / norm(t);
+    };
+    flags[k] = kSlotFormed;
+    states[k].springs = {tilted(-normal), tilted(normal), 3.0 / (16.0 * std::numbers::pi) * u(rng)};
+    const ContactGeometry g = make_contact_geometry(d, norm(d), p.radius[pairs.i[k]], p.radius[pairs.j[k]],
+                                                    p.velocity[pairs.i[k]], p.velocity[pairs.j[k]],
+                                                    p.spin[pairs.i[k]], p.spin[pairs.j[k]]);
+    states[k] = law.restored(g, states[k]);
+  }
+  const std::vector<unsigned char> flags_before = flags;
+  const std::vector<JkrSpringsContact> states_before = states;
+  const double dt = law.time_step();
+  const GrainArrays grains = GrainArrays::of(p);
+  const PairSlots slots{flags.data(), nullptr, 0};
+  int forming = 0, breaking = 0, yielding = 0, held = 0, compared = 0;
+  JkrSpringsModel::Lanes<kPairBlock> lanes;
+  for (std::size_t next = 0; next < n;) {
+    ContactBlock in;
+    BlockForces out;
+    next = gather_contacts(grains, uniform ? &*uniform : nullptr, pairs.i.data(), pairs.j.data(), next, n, slots, in);
+    const ContactBlock gathered = in;
+    evaluate_with_state(law, uniform ? &*uniform : nullptr, in, flags.data(), states.data(), dt, lanes, out);
+    // The booking of the contacts still formed, at the same velocities (any will do here).
+    ContactBlock formed;
+    formed.count = 0;
+    for (int k = 0; k < gathered.count; ++k)
+      if (flags[gathered.slot[k]] & kSlotFormed) {
+        const int f = formed.count++;
+        for (auto [to, from] : {std::pair{formed.dx, gathered.dx}, {formed.dy, gathered.dy}, {formed.dz, gathered.dz},
+                                {formed.dvx, gathered.dvx}, {formed.dvy, gathered.dvy}, {formed.dvz, gathered.dvz},
+                                {formed.wix, gathered.wix}, {formed.wiy, gathered.wiy}, {formed.wiz, gathered.wiz},
+                                {formed.wjx, gathered.wjx}, {formed.wjy, gathered.wjy}, {formed.wjz, gathered.wjz},
+                                {formed.ri, gathered.ri}, {formed.rj, gathered.rj}, {formed.mass, gathered.mass},
+                                {formed.inertia, gathered.inertia}})
+          to[f] = from[k];
+        formed.slot[f] = gathered.slot[k];
+      }
+    const Dissipation booked =
+        work_lost_with_state(law, uniform ? &*uniform : nullptr, formed, states.data(), dt, lanes);
+    Dissipation booked_one;
+    for (int k = 0; k < gathered.count; ++k) {
+      const std::uint32_t s = gathered.slot[k], i = pairs.i[s], j = pairs.j[s];
+      const Vec3 d = p.position[i] - p.position[j];
+      const ContactGeometry g = make_contact_geometry(d, norm(d), p.radius[i], p.radius[j], p.velocity[i],
+                                                      p.velocity[j], p.spin[i], p.spin[j]);
+      bool was = (flags_before[s] & kSlotFormed) != 0, now = was;
+      JkrSpringsContact one = states_before[s];
+      const ContactForces ref = law.evaluate(g, PairInertia::of(p.inv_mass[i], p.inv_mass[j], p.inv_inertia[i],
+                                                                p.inv_inertia[j]),
+                                             dt, now, one);
+      ASSERT_EQ((flags[s] & kSlotFormed) != 0, now) << "pair " << s;
+      EXPECT_TRUE(flags[s] & kSlotLossPending) << "pair " << s;
+      forming += !was && now;
+      breaking += was && !now;
+      held += was && now;
+      yielding += one.lost.sliding > 0.0 || one.lost.rolling > 0.0 || one.lost.twisting > 0.0;
+      const Vec3 f{out.fx[k], out.fy[k], out.fz[k]}, ti{out.tix[k], out.tiy[k], out.tiz[k]},
+          tj{out.tjx[k], out.tjy[k], out.tjz[k]};
+      const double fscale =
+          std::max({std::fabs(ref.force_i.x), std::fabs(ref.force_i.y), std::fabs(ref.force_i.z), 1e-300});
+      const double tscale = std::max({std::fabs(ref.torque_i.x), std::fabs(ref.torque_i.y), std::fabs(ref.torque_i.z),
+                                      std::fabs(ref.torque_j.x), std::fabs(ref.torque_j.y), std::fabs(ref.torque_j.z),
+                                      1e-300});
+      expect_close(f, ref.force_i, fscale, 1e-12, "force", static_cast<int>(s));
+      expect_close(ti, ref.torque_i, tscale, 1e-12, "torque_i", static_cast<int>(s));
+      expect_close(tj, ref.torque_j, tscale, 1e-12, "torque_j", static_cast<int>(s));
+      const double escale = std::max({states_before[s].stored.total(), one.stored.total(),
+                                      std::fabs(one.lost.forming), std::fabs(one.lost.breaking), 1e-300});
+      EXPECT_NEAR(states[s].lost.total(), one.lost.total(), 1e-9 * escale) << "pair " << s;
+      EXPECT_NEAR(states[s].lost.sliding, one.lost.sliding, 1e-9 * escale) << "pair " << s;
+      EXPECT_NEAR(states[s].lost.breaking, one.lost.breaking, 1e-9 * escale) << "pair " << s;
+      EXPECT_NEAR(states[s].damping_force, one.damping_force, 1e-12 * fscale) << "pair " << s;
+      if (now) {
+        expect_close(states[s].springs.pointer_i, one.springs.pointer_i, 1.0, 1e-12, "pointer_i", static_cast<int>(s));
+        expect_close(states[s].springs.pointer_j, one.springs.pointer_j, 1.0, 1e-12, "pointer_j", static_cast<int>(s));
+        booked_one += law.work_lost(g, one, dt);
+      }
+      ++compared;
+    }
+    const double wscale = std::max({std::fabs(booked_one.damping), std::fabs(booked_one.sliding),
+                                    std::fabs(booked_one.rolling), std::fabs(booked_one.twisting), 1e-300});
+    EXPECT_NEAR(booked.damping, booked_one.damping, 1e-12 * wscale);
+    EXPECT_NEAR(booked.sliding, booked_one.sliding, 1e-12 * wscale);
+    EXPECT_NEAR(booked.rolling, booked_one.rolling, 1e-12 * wscale);
+    EXPECT_NEAR(booked.twisting, booked_one.twisting, 1e-12 * wscale);
+  }
+  // Every case occurred.
+  EXPECT_GT(forming, 10);
+  EXPECT_GT(breaking, 10);
+  EXPECT_GT(held, 10);
+  EXPECT_GT(yielding, 10);
+  EXPECT_GT(compared, kPairBlock);
+}
+
+TEST(ContactKernel, JkrLanesMatchTheOneContactPathForLikeGrains) { check_jkr_lanes(false, 3); }
+
+TEST(ContactKernel, JkrLanesMatchTheOneContactPathForUnlikeGrains) { check_jkr_lanes(true, 4); }
+
 TEST(ContactKernel, GatheringStopsAtAFullBlockAndResumes) {
   const RandomPairs pairs = random_pairs(4 * kPairBlock, false, 7);
   const auto uniform = UniformPair::detect(pairs.grains);
