@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numeric>
 
 namespace dustsim {
@@ -75,13 +76,15 @@ std::vector<double> literal_sizes() {
 }
 
 std::vector<double> mass_fraction_per_bin(const nlohmann::json& fragment_sizes, std::size_t total_grains,
-                                          const SizeBins& bins) {
+                                          const SizeBins& bins, std::size_t without_largest) {
   std::vector<double> m(bins.count(), 0.0);
   if (total_grains == 0) return m;
-  for (const auto& s : fragment_sizes) {
-    const auto size = s.get<std::size_t>();
-    if (size >= 1) m[bins.of(size)] += static_cast<double>(size);
-  }
+  std::vector<std::size_t> sizes;
+  for (const auto& s : fragment_sizes) sizes.push_back(s.get<std::size_t>());
+  std::sort(sizes.begin(), sizes.end(), std::greater<>());
+  // Sums of whole grain counts: exact in any order.
+  for (std::size_t k = std::min(without_largest, sizes.size()); k < sizes.size(); ++k)
+    if (sizes[k] >= 1) m[bins.of(sizes[k])] += static_cast<double>(sizes[k]);
   for (double& v : m) v /= static_cast<double>(total_grains);
   return m;
 }

@@ -36,9 +36,11 @@ std::vector<double> number_per_unit_size(const nlohmann::json& fragment_sizes, c
 
 // The mass-weighted distribution: the fraction of the total mass in
 // fragments of each bin, sum over the bin of s / total_grains (equal grains:
-// the grain-count fraction is the mass fraction). Sums to 1 over the bins.
+// the grain-count fraction is the mass fraction). Sums to 1 over the bins;
+// with without_largest = k the k largest fragments are left out (the sum is
+// then the mass fraction of the rest).
 std::vector<double> mass_fraction_per_bin(const nlohmann::json& fragment_sizes, std::size_t total_grains,
-                                          const SizeBins& bins);
+                                          const SizeBins& bins, std::size_t without_largest = 0);
 
 // The largest size a power-law fit uses [grains].
 inline constexpr double kPowerLawFitMaxSize = 100.0;

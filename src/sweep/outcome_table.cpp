@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "analysis/outcome.hpp"
+#include "contact/derived_constants.hpp"
 #include "core/error.hpp"
 #include "core/sphere.hpp"
 #include "io/config_keys.hpp"
@@ -28,6 +29,12 @@ struct Remnant {
   double transfer_fraction = 0.0;  // those over the smaller partner's grains
 };
 
+// The second-largest fragment of a run, where results.json describes it
+// (large_fragments[1]: more than kLargeFragment grains).
+struct Second {
+  double filling_factor = 0.0, radius = 0.0;  // [-], [m]
+};
+
 // What the table takes from one run's results.json.
 struct RunOutcome {
   Partners partners;
@@ -44,6 +51,9 @@ struct RunOutcome {
   double growth_efficiency = 0.0;    // (N1 - N_larger) / N_smaller (analysis/outcome.hpp, partner_growth)
   const nlohmann::json* fragment_sizes = nullptr;
   std::optional<Remnant> remnant;
+  std::optional<Second> second;
+  double impact_energy = 0.0;        // E_imp [J]
+  double rolling_energy = 0.0;       // E_roll of the run's material [J]
 };
 
 // Configuration keys a row's partners, v, b and seeds stand for: not conditions.
@@ -90,6 +100,29 @@ std::optional<Remnant> remnant_of(const nlohmann::json& r, const Partners& partn
                  f.at("radius_of_gyration").get<double>(),
                  known ? static_cast<double>(*growth->transfer_grains) : 0.0,
                  known ? *growth->transfer_fraction : 0.0};
+}
+
+std::optional<Second> second_of(const nlohmann::json& r) {
+  const auto n2 = r.at("n2").get<std::size_t>();
+  const auto& large = r.at("large_fragments");
+  if (n2 <= kLargeFragment || large.size() < 2) return std::nullopt;
+  const auto& f = large.at(1);
+  if (f.at("size").get<std::size_t>() != n2) throw std::runtime_error("large_fragments[1].size is not n2");
+  return Second{f.at("filling_factor").get<double>(), f.at("radius").get<double>()};
+}
+
+// The material of a run's results.json `config.material` (the keys the
+// derived constants read; the others as the defaults).
+Material material_of(const nlohmann::json& m) {
+  Material out;
+  out.grain_radius = m.at("grain_radius").get<double>();
+  out.density = m.at("density").get<double>();
+  out.youngs_modulus = m.at("youngs_modulus").get<double>();
+  out.poisson_ratio = m.at("poisson_ratio").get<double>();
+  out.surface_energy = m.at("surface_energy").get<double>();
+  out.damping_time = m.at("damping_time").get<double>();
+  out.rolling_yield_distance = m.at("rolling_yield_distance").get<double>();
+  return out;
 }
 
 // m_0 = (4/3) pi r^3 rho of the run's material [kg].
@@ -141,6 +174,9 @@ RunOutcome run_outcome(const StudyRun& run, const std::string& conditions) {
   }
   o.fragment_sizes = &r.at("fragment_sizes");
   o.remnant = remnant_of(r, o.partners);
+  o.second = second_of(r);
+  o.impact_energy = impact_energy(o.grain_mass, o.partners.n_a, o.partners.n_b, o.v);
+  o.rolling_energy = derive(material_of(config.at("material"))).rolling_energy;
   return o;
 }
 
@@ -194,6 +230,19 @@ void remnant_statistics(const std::vector<const RunOutcome*>& runs, OutcomeRow& 
   row.transfer_fraction = mean_stdev(fraction);
 }
 
+// The second-largest fragment's statistics over the runs that have one.
+void second_statistics(const std::vector<const RunOutcome*>& runs, OutcomeRow& row) {
+  std::vector<double> phi, radius;
+  for (const RunOutcome* r : runs)
+    if (r->second) {
+      phi.push_back(r->second->filling_factor);
+      radius.push_back(r->second->radius);
+    }
+  row.second_runs = phi.size();
+  row.second_filling_factor = mean_stdev(phi);
+  row.second_radius = mean_stdev(radius);
+}
+
 // The mean over runs of one of their numbers.
 template <typename Field>
 double mean_of(const std::vector<const RunOutcome*>& runs, Field field) {
@@ -239,8 +288,20 @@ OutcomeRow row_of_b(const std::vector<const RunOutcome*>& runs, const SizeBins& 
       runs, bins.count(), [&](const RunOutcome& r) { return number_per_unit_size(*r.fragment_sizes, bins); });
   row.mass_fraction = mean_distribution(
       runs, bins.count(), [&](const RunOutcome& r) { return mass_fraction_per_bin(*r.fragment_sizes, r.grains, bins); });
+  row.mass_fraction_rest = mean_distribution(runs, bins.count(), [&](const RunOutcome& r) {
+    return mass_fraction_per_bin(*r.fragment_sizes, r.grains, bins, 2);
+  });
   row.fit = fit_power_law(bins.centres(), row.number_per_unit_size);
   remnant_statistics(runs, row);
+  second_statistics(runs, row);
+  std::vector<double> energy, per_rolling;
+  for (const RunOutcome* r : runs) {
+    energy.push_back(r->impact_energy);
+    per_rolling.push_back(r->impact_energy /
+                          (static_cast<double>(r->partners.n_a + r->partners.n_b) * r->rolling_energy));
+  }
+  row.impact_energy = mean_stdev(energy);
+  row.impact_energy_per_rolling = mean_stdev(per_rolling);
   return row;
 }
 
@@ -305,10 +366,29 @@ void average_remnants(const std::vector<OutcomeRow>& rows, const std::vector<dou
   avg.transfer_fraction = mixture_of(with, wr, [](const OutcomeRow& r) { return r.transfer_fraction; });
 }
 
+// The same for the second-largest fragment.
+void average_seconds(const std::vector<OutcomeRow>& rows, const std::vector<double>& w, OutcomeRow& avg) {
+  std::vector<const OutcomeRow*> with;
+  std::vector<double> ws;
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (rows[i].second_runs > 0) {
+      with.push_back(&rows[i]);
+      ws.push_back(w[i]);
+      avg.second_runs += rows[i].second_runs;
+    }
+  avg.second_filling_factor = mixture_of(with, ws, [](const OutcomeRow& r) { return r.second_filling_factor; });
+  avg.second_radius = mixture_of(with, ws, [](const OutcomeRow& r) { return r.second_radius; });
+}
+
 // Key of the rows that share an average over b.
 using PartnersV = std::pair<Partners, double>;
 
 }  // namespace
+
+double impact_energy(double grain_mass, std::size_t n_a, std::size_t n_b, double v) {
+  const double a = static_cast<double>(n_a), b = static_cast<double>(n_b);
+  return 0.5 * grain_mass * (a * b / (a + b)) * v * v;
+}
 
 Interval wilson_interval(double p, double n) {
   constexpr double z = 1.959963984540054;  // the normal distribution's 97.5 % quantile
@@ -354,8 +434,13 @@ OutcomeRow average_over_b(const std::vector<OutcomeRow>& rows, const SizeBins& b
   avg.growth_efficiency = mixture_of(all, w, [](const OutcomeRow& r) { return r.growth_efficiency; });
   avg.number_per_unit_size = weighted_distribution(rows, w, &OutcomeRow::number_per_unit_size);
   avg.mass_fraction = weighted_distribution(rows, w, &OutcomeRow::mass_fraction);
+  avg.mass_fraction_rest = weighted_distribution(rows, w, &OutcomeRow::mass_fraction_rest);
   avg.fit = fit_power_law(bins.centres(), avg.number_per_unit_size);
   average_remnants(rows, w, avg);
+  average_seconds(rows, w, avg);
+  // The impact energy does not depend on b: the mixture over every run of the rows.
+  avg.impact_energy = mixture_of(all, runs, [](const OutcomeRow& r) { return r.impact_energy; });
+  avg.impact_energy_per_rolling = mixture_of(all, runs, [](const OutcomeRow& r) { return r.impact_energy_per_rolling; });
   return avg;
 }
 

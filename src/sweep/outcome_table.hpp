@@ -16,7 +16,7 @@
 namespace dustsim {
 
 // Versions the columns and their definitions (docs/tables.md, "Versions").
-inline constexpr int kOutcomeTableSchemaVersion = 3;
+inline constexpr int kOutcomeTableSchemaVersion = 4;
 
 // What a row's two partners are. Rows with equal partners and speed share
 // one average over b.
@@ -83,7 +83,24 @@ struct OutcomeRow {
   MeanStdev remnant_radius_of_gyration; // [m]
   MeanStdev transfer_mass;              // grains of the smaller partner in it, times m_0 [kg]
   MeanStdev transfer_fraction;          // the same over the smaller partner's mass
+  // Runs whose second-largest fragment has more than kLargeFragment grains
+  // (results.json large_fragments[1]); its statistics are over these.
+  std::size_t second_runs = 0;
+  MeanStdev second_filling_factor;      // its mean local filling factor
+  MeanStdev second_radius;              // its bounding radius [m]
+  // The fraction of M in fragments of each size bin without the two largest
+  // (the fragments a coagulation code adds as new bodies), mean over runs.
+  std::vector<double> mass_fraction_rest;
+  MeanStdev impact_energy;              // E_imp = (1/2) mu v^2, mu = m_0 n_a n_b / (n_a + n_b) [J]
+  // E_imp / (N E_roll), N = n_a + n_b, E_roll = 6 pi^2 gamma R_red xi of the
+  // run's own material (docs/model.md, "Derived constants").
+  MeanStdev impact_energy_per_rolling;
 };
+
+// The impact energy of two partners of n_a and n_b grains of mass m_0 [kg]
+// at relative speed v [m/s]: E_imp = (1/2) mu v^2 with the reduced mass
+// mu = m_0 n_a n_b / (n_a + n_b) [J].
+double impact_energy(double grain_mass, std::size_t n_a, std::size_t n_b, double v);
 
 struct OutcomeTable {
   std::string study;        // the study's name (manifest.json)

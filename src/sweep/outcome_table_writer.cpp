@@ -29,6 +29,17 @@ std::function<json(const OutcomeRow&)> remnant(double MeanStdev::*part, MeanStde
   return [=](const OutcomeRow& r) { return r.remnant_runs > 0 ? json((r.*stat).*part) : json(nullptr); };
 }
 
+// Mean and standard deviation columns of a statistic of the second-largest
+// fragment: null where no run of the row has one of more than 10 grains.
+void add_second(std::vector<Column>& cols, const std::string& name, const std::string& unit,
+                const std::string& definition, MeanStdev OutcomeRow::*stat) {
+  const auto get = [=](double MeanStdev::*part) -> std::function<json(const OutcomeRow&)> {
+    return [=](const OutcomeRow& r) { return r.second_runs > 0 ? json((r.*stat).*part) : json(nullptr); };
+  };
+  cols.push_back({name + "_mean", unit, "mean over runs of " + definition, get(&MeanStdev::mean)});
+  cols.push_back({name + "_std", unit, "standard deviation over runs of " + definition, get(&MeanStdev::stdev)});
+}
+
 // Mean and standard deviation columns of one statistic.
 void add_mean_stdev(std::vector<Column>& cols, const std::string& name, const std::string& unit,
                     const std::string& definition, MeanStdev OutcomeRow::*stat, bool of_remnant) {
@@ -112,14 +123,24 @@ const std::vector<Column>& columns() {
                    &OutcomeRow::transfer_mass, true);
     add_mean_stdev(c, "transfer_fraction", "1", "the smaller partner's mass in the largest fragment over its mass",
                    &OutcomeRow::transfer_fraction, true);
+    c.push_back({"second_runs", "", "runs whose second-largest fragment has more than 10 grains",
+                 [](const OutcomeRow& r) { return json(r.second_runs); }});
+    add_second(c, "second_filling_factor", "1", "the second-largest fragment's mean local filling factor",
+               &OutcomeRow::second_filling_factor);
+    add_second(c, "second_radius", "m", "the second-largest fragment's bounding radius", &OutcomeRow::second_radius);
+    add_mean_stdev(c, "impact_energy", "J", "E_imp = (1/2) mu v^2, mu = m_0 n_a n_b / (n_a + n_b)",
+                   &OutcomeRow::impact_energy, false);
+    add_mean_stdev(c, "impact_energy_per_rolling", "1",
+                   "E_imp / (N E_roll), N = n_a + n_b, E_roll = 6 pi^2 gamma R_red xi of the run's material",
+                   &OutcomeRow::impact_energy_per_rolling, false);
     return c;
   }();
   return cols;
 }
 
-// The column name of size bin k.
-std::string bin_column(const SizeBins& bins, std::size_t k) {
-  return fmt::format("mass_fraction_{}_{}", bins.low[k], bins.high[k]);
+// The column name of size bin k of a distribution ("mass_fraction", "mass_fraction_rest").
+std::string bin_column(const std::string& distribution, const SizeBins& bins, std::size_t k) {
+  return fmt::format("{}_{}_{}", distribution, bins.low[k], bins.high[k]);
 }
 
 // The cells joined by `sep`.
@@ -169,12 +190,14 @@ std::string outcome_table_csv(const OutcomeTable& table) {
                       code["version"].get<std::string>(), code["git"].get<std::string>());
   std::vector<std::string> header;
   for (const Column& c : columns()) header.push_back(c.name);
-  for (std::size_t k = 0; k < table.bins.count(); ++k) header.push_back(bin_column(table.bins, k));
+  for (const char* d : {"mass_fraction", "mass_fraction_rest"})
+    for (std::size_t k = 0; k < table.bins.count(); ++k) header.push_back(bin_column(d, table.bins, k));
   text += join(header, ',') + "\n";
   for (const OutcomeRow& r : table.rows) {
     std::vector<std::string> cells;
     for (const Column& c : columns()) cells.push_back(csv_cell(c.value(r)));
     for (double f : r.mass_fraction) cells.push_back(csv_cell(json(f)));
+    for (double f : r.mass_fraction_rest) cells.push_back(csv_cell(json(f)));
     text += join(cells, ',') + "\n";
   }
   return text;
@@ -186,10 +209,13 @@ json outcome_table_json(const OutcomeTable& table) {
   for (const Column& c : columns()) cols.push_back({{"name", c.name}, {"unit", c.unit}, {"definition", c.definition}});
   cols.push_back({{"name", "mass_fraction"}, {"unit", "1"},
                   {"definition", "mean over runs of the fraction of M in fragments of each size bin"}});
+  cols.push_back({{"name", "mass_fraction_rest"}, {"unit", "1"},
+                  {"definition", "the same without the two largest fragments"}});
   for (const OutcomeRow& r : table.rows) {
     json row = json::object();
     for (const Column& c : columns()) row[c.name] = c.value(r);
     row["mass_fraction"] = r.mass_fraction;
+    row["mass_fraction_rest"] = r.mass_fraction_rest;
     rows.push_back(std::move(row));
   }
   return {{"schema", "dustsim-outcome-table"},

@@ -1,11 +1,11 @@
 #pragma once
 // An outcome table as CSV or JSON (docs/tables.md): the same columns, names
 // and units in both, from one list.
-//   CSV:  line 1 "# dustsim-outcome-table schema_version=3 (docs/tables.md)",
+//   CSV:  line 1 "# dustsim-outcome-table schema_version=4 (docs/tables.md)",
 //         line 2 "# study=NAME runs=R jobs=J dustsim=VERSION (GIT)",
 //         line 3 the column names, then one line per row; text quoted where
 //         it holds a comma or a quote; an empty cell has no value.
-//   JSON: {"schema": "dustsim-outcome-table", "schema_version": 3, "study",
+//   JSON: {"schema": "dustsim-outcome-table", "schema_version": 4, "study",
 //         "runs", "jobs", "code", "size_bins", "columns" (name, unit,
 //         definition), "rows"}; a row's mass_fraction is an array over size_bins.
 #include <string>

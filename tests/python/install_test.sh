@@ -50,7 +50,7 @@ check(r["steps"] == 2000 and r["grains"] == 120 and os.path.exists("run/results.
 summary = dustsim.sweep("study.toml", out="study", parallel=2)
 check(summary["failed"] == 0 and summary["ran"] == summary["jobs"], f"sweep: {summary}")
 table = dustsim.table("study")
-check(table["schema_version"] == 3 and table["runs"] == summary["jobs"], "table: the study's outcome table")
+check(table["schema_version"] == 4 and table["runs"] == summary["jobs"], "table: the study's outcome table")
 try:
     dustsim.table("no-such-study")
     check(False, "table of a missing folder raises")

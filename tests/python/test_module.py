@@ -344,7 +344,7 @@ def test_read_table():
         check(made.returncode == 0, f"dustsim table --format {fmt} ({made.stderr.strip()})")
     csv_table = dustsim.read_table(WORK / "table.csv")
     json_table = dustsim.read_table(WORK / "table.json")
-    check(json_table["schema"] == "dustsim-outcome-table" and json_table["schema_version"] == 3,
+    check(json_table["schema"] == "dustsim-outcome-table" and json_table["schema_version"] == 4,
           "read_table(json): the schema and its version")
     runs = dustsim.load_study(study)
     rows = json_table["rows"]

@@ -7,8 +7,10 @@ Recomputes every row of docs/tables.md from STUDY_DIR/jobs/*/results.json,
 independently of dustsim's code: for each (partners, v, b) the run count,
 sticking probability, largest and second-largest fragment mass fractions
 (mean, sample standard deviation), the largest fragment over the larger
-partner and the growth efficiency, the mass fraction per log2 size bin, the
-remnant and transfer statistics; for the averages over b the area weights of
+partner and the growth efficiency, the mass fraction per log2 size bin (with
+and without the two largest fragments), the remnant and transfer statistics,
+the second-largest fragment's filling factor and radius, the impact energy
+and its ratio to N E_roll; for the averages over b the area weights of
 docs/sweeps.md and the mixture standard deviation. Checks the CSV's schema
 line and header, the JSON's schema_version, that both hold the same rows,
 and (given the report's tau.csv) that tau equals the report's.
@@ -21,7 +23,8 @@ import os
 import statistics
 import sys
 
-SCHEMA_LINE = "# dustsim-outcome-table schema_version=3 (docs/tables.md)"
+SCHEMA_VERSION = 4
+SCHEMA_LINE = f"# dustsim-outcome-table schema_version={SCHEMA_VERSION} (docs/tables.md)"
 LARGE_FRAGMENT = 10  # fragments above this size are listed in large_fragments
 
 
@@ -93,6 +96,14 @@ def per_run(r, bins):
     fractions = [0.0] * len(bins)
     for s in r["fragment_sizes"]:
         fractions[bin_of(s, bins)] += s / grains
+    rest = [0.0] * len(bins)
+    for s in sorted(r["fragment_sizes"], reverse=True)[2:]:
+        rest[bin_of(s, bins)] += s / grains
+    # E_imp = (1/2) mu v^2, mu = m0 n_a n_b / (n_a + n_b); E_roll = 6 pi^2 gamma (R/2) xi.
+    v = c["collision"]["speed"]
+    e_imp = 0.5 * m0 * n_a * n_b / (n_a + n_b) * v * v
+    e_roll = 6.0 * math.pi ** 2 * material["surface_energy"] * material["grain_radius"] / 2.0 \
+        * material["rolling_yield_distance"]
     kind_a, kind_b = c["collision"]["cluster_kind"], c["collision"].get("cluster_kind_b", "")
     kind = kind_a if kind_b in ("", kind_a) else f"{kind_a}/{kind_b}"
     larger, smaller = max(n_a, n_b), min(n_a, n_b)
@@ -105,9 +116,15 @@ def per_run(r, bins):
         "settled": 1.0 if r["settled"] else 0.0,
         "m1": r["n1"] / grains, "m2": r["n2"] / grains,
         "over_larger": r["n1"] / larger, "efficiency": (r["n1"] - larger) / smaller,
-        "fractions": fractions, "remnant": None,
+        "fractions": fractions, "rest": rest, "remnant": None, "second": None,
         "impact_offset": r["impact_offset"],
+        "e_imp": e_imp, "e_imp_roll": e_imp / ((n_a + n_b) * e_roll),
     }
+    if r["n2"] > LARGE_FRAGMENT and len(r["large_fragments"]) > 1:
+        f = r["large_fragments"][1]
+        if f["size"] != r["n2"]:
+            fail("large_fragments[1] is not the second-largest fragment")
+        out["second"] = {"phi": f["filling_factor"], "radius": f["radius"]}
     if r["n1"] > LARGE_FRAGMENT and r["large_fragments"]:
         f = r["large_fragments"][0]
         if f["size"] != r["n1"]:
@@ -141,8 +158,18 @@ def expected_b_row(runs):
         "total_mass": mean([r["grains"] * r["m0"] for r in runs]),
         "impact_offset": mean([r["impact_offset"] for r in runs]),
         "mass_fraction": [mean([r["fractions"][k] for r in runs]) for k in range(len(runs[0]["fractions"]))],
+        "mass_fraction_rest": [mean([r["rest"][k] for r in runs]) for k in range(len(runs[0]["rest"]))],
         "remnant_runs": len(rem),
+        "second_runs": len([r for r in runs if r["second"]]),
+        "impact_energy_mean": mean([r["e_imp"] for r in runs]), "impact_energy_std": sd([r["e_imp"] for r in runs]),
+        "impact_energy_per_rolling_mean": mean([r["e_imp_roll"] for r in runs]),
+        "impact_energy_per_rolling_std": sd([r["e_imp_roll"] for r in runs]),
     }
+    second = [r["second"] for r in runs if r["second"]]
+    for name, field in [("second_filling_factor", "phi"), ("second_radius", "radius")]:
+        values = [x[field] for x in second]
+        row[name + "_mean"] = mean(values) if values else None
+        row[name + "_std"] = sd(values) if values else None
     for name, field in [("remnant_filling_factor", "phi"), ("remnant_radius", "radius"),
                         ("remnant_radius_of_gyration", "rg"), ("transfer_mass", "transfer"),
                         ("transfer_fraction", "fraction")]:
@@ -184,7 +211,24 @@ def expected_average(rows_by_b):
            "all_settled": all(r["all_settled"] for r in rows),
            "mass_fraction": [sum(wi * r["mass_fraction"][k] for wi, r in zip(w, rows))
                              for k in range(len(rows[0]["mass_fraction"]))],
-           "remnant_runs": sum(r["remnant_runs"] for r in rows), "impact_offset": None}
+           "mass_fraction_rest": [sum(wi * r["mass_fraction_rest"][k] for wi, r in zip(w, rows))
+                                  for k in range(len(rows[0]["mass_fraction_rest"]))],
+           "remnant_runs": sum(r["remnant_runs"] for r in rows), "impact_offset": None,
+           "second_runs": sum(r["second_runs"] for r in rows)}
+    # The impact energy does not depend on b: the mixture weighted by runs.
+    runs_w = [r["runs"] / avg["runs"] for r in rows]
+    for name in ["impact_energy", "impact_energy_per_rolling"]:
+        avg[name + "_mean"], avg[name + "_std"] = mixture(
+            [r[name + "_mean"] for r in rows], [r[name + "_std"] for r in rows], runs_w)
+    with_seconds = [(wi, r) for wi, r in zip(w, rows) if r["second_runs"] > 0]
+    for name in ["second_filling_factor", "second_radius"]:
+        if not with_seconds:
+            avg[name + "_mean"] = avg[name + "_std"] = None
+            continue
+        total = sum(wi for wi, _ in with_seconds)
+        avg[name + "_mean"], avg[name + "_std"] = mixture(
+            [r[name + "_mean"] for _, r in with_seconds], [r[name + "_std"] for _, r in with_seconds],
+            [wi / total for wi, _ in with_seconds])
     for name in ["m1_fraction", "m2_fraction", "largest_over_larger", "growth_efficiency"]:
         avg[name + "_mean"], avg[name + "_std"] = mixture(
             [r[name + "_mean"] for r in rows], [r[name + "_std"] for r in rows], w)
@@ -213,7 +257,8 @@ def read_csv(path):
                  "all_settled", "m1_fraction_mean",
                  "m1_fraction_std", "m2_fraction_mean", "largest_over_larger_mean", "growth_efficiency_mean",
                  "tau", "tau_err", "remnant_filling_factor_mean", "remnant_radius_mean", "transfer_mass_mean",
-                 "mass_fraction_1_1"]:
+                 "mass_fraction_1_1", "mass_fraction_rest_1_1", "second_runs", "second_filling_factor_mean",
+                 "second_radius_mean", "impact_energy_mean", "impact_energy_per_rolling_mean"]:
         if name not in header:
             fail(f"CSV header lacks {name}")
     return header, rows
@@ -236,7 +281,7 @@ def main():
     study_dir, csv_path, json_path = sys.argv[1:4]
     with open(json_path) as f:
         table = json.load(f)
-    if table.get("schema") != "dustsim-outcome-table" or table.get("schema_version") != 3:
+    if table.get("schema") != "dustsim-outcome-table" or table.get("schema_version") != SCHEMA_VERSION:
         fail(f"JSON schema {table.get('schema')} version {table.get('schema_version')}")
     header, csv_rows = read_csv(csv_path)
     json_rows = table["rows"]
@@ -269,6 +314,9 @@ def main():
         by_key[(key, jrow["b_over_R"])] = jrow
         for k, f in enumerate(jrow["mass_fraction"]):
             close(float(crow[f"mass_fraction_{bins[k][0]}_{bins[k][1]}"]), f, "CSV and JSON mass_fraction", rel=1e-9)
+        for k, f in enumerate(jrow["mass_fraction_rest"]):
+            close(float(crow[f"mass_fraction_rest_{bins[k][0]}_{bins[k][1]}"]), f, "CSV and JSON mass_fraction_rest",
+                  rel=1e-9)
 
     checked = 0
     sticking_values = set()
@@ -285,8 +333,18 @@ def main():
                     for k, (x, y) in enumerate(zip(got[name], value)):
                         close(x, y, f"{what} mass_fraction[{k}]")
                     close(sum(got[name]), 1.0, f"{what} mass fractions sum")
+                elif name == "mass_fraction_rest":
+                    for k, (x, y) in enumerate(zip(got[name], value)):
+                        close(x, y, f"{what} mass_fraction_rest[{k}]")
+                    # Without the two largest: 1 - (M1 + M2)/M.
+                    close(sum(got[name]), 1.0 - got["m1_fraction_mean"] - got["m2_fraction_mean"],
+                          f"{what} mass_fraction_rest sum", abs_tol=1e-9)
                 else:
-                    close(got[name], value, f"{what} {name}")
+                    # A standard deviation of equal values (the impact energy's
+                    # over a row's runs) is zero to the round-off of its mean.
+                    mean_of = exp.get(name[:-4] + "_mean") if name.endswith("_std") else None
+                    tol = max(1e-12, 1e-9 * abs(mean_of)) if mean_of else 1e-12
+                    close(got[name], value, f"{what} {name}", abs_tol=tol)
             close(got["mass_ratio"], min(key[0], key[1]) / max(key[0], key[1]), f"{what} mass_ratio")
             sticking_values.add(got["sticking_probability"])
             checked += 1

@@ -40,7 +40,10 @@ struct SyntheticRun {
   std::vector<std::size_t> sizes;
   std::optional<Large> large;
   bool settled = true;  // results.json `settled`
+  std::optional<Large> second = std::nullopt;  // large_fragments[1], if the second-largest has more than 10 grains
 };
+
+constexpr double kSurfaceEnergy = 0.025, kRollingYield = 1e-10;  // [J/m^2], [m]
 
 json results_json(const SyntheticRun& s) {
   std::vector<std::size_t> sizes = s.sizes;
@@ -57,6 +60,14 @@ json results_json(const SyntheticRun& s) {
                      {"filling_factor", s.large->filling_factor},
                      {"radius", s.large->radius},
                      {"radius_of_gyration", s.large->radius_of_gyration}});
+  if (s.large && s.second)
+    large.push_back({{"size", n2},
+                     {"grains_from", s.second->grains_from},
+                     {"velocity", {0.0, 0.0, 0.0}},
+                     {"granular_temperature", 0.0},
+                     {"filling_factor", s.second->filling_factor},
+                     {"radius", s.second->radius},
+                     {"radius_of_gyration", s.second->radius_of_gyration}});
   return {{"grains", grains},
           {"n1", n1},
           {"n2", n2},
@@ -73,7 +84,10 @@ json results_json(const SyntheticRun& s) {
            {{"collision",
              {{"grains", s.n_a}, {"speed", s.v}, {"impact_parameter", s.b}, {"seed", s.seed},
               {"cluster_kind", "random"}, {"filling_factor", 0.205}}},
-            {"material", {{"preset", "silica"}, {"grain_radius", kGrainRadius}, {"density", kDensity}}}}}};
+            {"material",
+             {{"preset", "silica"}, {"grain_radius", kGrainRadius}, {"density", kDensity},
+              {"youngs_modulus", 54e9}, {"poisson_ratio", 0.17}, {"surface_energy", kSurfaceEnergy},
+              {"damping_time", 0.5e-9}, {"rolling_yield_distance", kRollingYield}}}}}};
 }
 
 // A study of these runs, as load_study_results gives it; `points` the
@@ -102,8 +116,10 @@ double sample_sd(const std::vector<double>& x) {
 // Three seeds of 2 x 100 grains at 5 m/s, b = 0: two stick, one fragments;
 // the last one's largest fragment has 10 grains (no remnant).
 std::vector<SyntheticRun> three_seeds(double b = 0.0) {
-  return {{100, 100, 5.0, b, 1, {150, 40, 10}, Large{{100, 50}, 0.30, 1.2e-5, 7e-6}},
-          {100, 100, 5.0, b, 2, {120, 60, 20}, Large{{40, 80}, 0.26, 1.0e-5, 6e-6}},
+  return {{100, 100, 5.0, b, 1, {150, 40, 10}, Large{{100, 50}, 0.30, 1.2e-5, 7e-6}, true,
+           Large{{0, 40}, 0.25, 6e-6, 4e-6}},
+          {100, 100, 5.0, b, 2, {120, 60, 20}, Large{{40, 80}, 0.26, 1.0e-5, 6e-6}, true,
+           Large{{60, 0}, 0.22, 7e-6, 5e-6}},
           {100, 100, 5.0, b, 3, std::vector<std::size_t>(20, 10), std::nullopt}};
 }
 
@@ -361,6 +377,39 @@ std::vector<std::string> split(const std::string& line, char sep) {
   return out;
 }
 
+// What a coagulation code needs besides: the fragments without the two
+// largest bodies, the second-largest's filling factor and radius, the impact
+// energy and its ratio to N E_roll, against the runs they came from.
+TEST(OutcomeTable, CoagulationColumnsFromTheRuns) {
+  const OutcomeTable t = outcome_table(study_of(three_seeds()), "synthetic");
+  const OutcomeRow& r = row_at(t, 0.0);
+  // Without N1 and N2: run 1 keeps a 10-grain fragment (0.05 of M), run 2 a
+  // 20-grain one (0.10), run 3 eighteen of 10 grains (0.90). Bins [8, 15], [16, 31].
+  const std::size_t b10 = t.bins.of(10), b20 = t.bins.of(20);
+  EXPECT_NEAR(r.mass_fraction_rest[b10], (0.05 + 0.0 + 0.90) / 3.0, 1e-12);
+  EXPECT_NEAR(r.mass_fraction_rest[b20], 0.10 / 3.0, 1e-12);
+  double rest = 0.0;
+  for (double f : r.mass_fraction_rest) rest += f;
+  EXPECT_NEAR(rest, 1.0 - r.m1.mean - r.m2.mean, 1e-12);
+  // The second-largest fragment: runs 1 and 2 (40 and 60 grains); run 3's has 10.
+  EXPECT_EQ(r.second_runs, 2u);
+  EXPECT_NEAR(r.second_filling_factor.mean, 0.235, 1e-12);
+  EXPECT_NEAR(r.second_filling_factor.stdev, sample_sd({0.25, 0.22}), 1e-12);
+  EXPECT_NEAR(r.second_radius.mean, 6.5e-6, 1e-18);
+  // E_imp = (1/2) (m0 100 x 100 / 200) (5 m/s)^2 = 625 m0; N E_roll with N = 200,
+  // E_roll = 6 pi^2 gamma (R/2) xi.
+  const double e_imp = 625.0 * kGrainMass;
+  const double e_roll = 6.0 * std::numbers::pi * std::numbers::pi * kSurfaceEnergy * kGrainRadius / 2.0 * kRollingYield;
+  EXPECT_NEAR(r.impact_energy.mean, e_imp, 1e-12 * e_imp);
+  EXPECT_EQ(r.impact_energy.stdev, 0.0);
+  EXPECT_NEAR(r.impact_energy_per_rolling.mean, e_imp / (200.0 * e_roll), 1e-12 * e_imp / (200.0 * e_roll));
+  // The average over one b is that b's row.
+  const OutcomeRow& avg = average_row(t);
+  EXPECT_NEAR(avg.impact_energy_per_rolling.mean, r.impact_energy_per_rolling.mean, 1e-12 * e_imp / e_roll);
+  EXPECT_EQ(avg.second_runs, 2u);
+  EXPECT_NEAR(avg.mass_fraction_rest[b10], r.mass_fraction_rest[b10], 1e-15);
+}
+
 TEST(OutcomeTableWriter, CsvStartsWithTheSchemaVersionAndHasOneCellPerColumn) {
   const OutcomeTable t = outcome_table(study_of(three_seeds()), "synthetic");
   std::stringstream csv(outcome_table_csv(t));
@@ -368,11 +417,12 @@ TEST(OutcomeTableWriter, CsvStartsWithTheSchemaVersionAndHasOneCellPerColumn) {
   std::getline(csv, schema);
   std::getline(csv, study);
   std::getline(csv, header);
-  EXPECT_EQ(schema, "# dustsim-outcome-table schema_version=3 (docs/tables.md)");
+  EXPECT_EQ(schema, "# dustsim-outcome-table schema_version=4 (docs/tables.md)");
   EXPECT_EQ(study.rfind("# study=synthetic runs=3 jobs=3 dustsim=", 0), 0u) << study;
   const std::vector<std::string> columns = split(header, ',');
   EXPECT_EQ(columns.front(), "n_a");
-  EXPECT_EQ(columns.back(), "mass_fraction_128_255");
+  EXPECT_EQ(columns.back(), "mass_fraction_rest_128_255");
+  EXPECT_NE(std::find(columns.begin(), columns.end(), "mass_fraction_128_255"), columns.end());
   std::size_t rows = 0;
   while (std::getline(csv, line)) {
     const std::vector<std::string> cells = split(line, ',');
