@@ -6,7 +6,8 @@ Usage: /usr/bin/python3 scripts/reproduction_report.py [ROOT] [--dustsim PATH] [
 
 ROOT (default docs/reproduction) holds the study folders that
 scripts/export_study.py writes: reproduction-central, reproduction-peripheral,
-reproduction-phase, reproduction-transitions (the periodic box) and
+reproduction-phase, reproduction-transitions, transitions-as-run-b0 and
+reproduction-baverage (the periodic box) and
 reproduction-open (open boundaries).
 Any may be missing or hold only some of its runs. Writes into ROOT:
 
@@ -53,8 +54,10 @@ import tempfile
 
 sys.dont_write_bytecode = True
 
+# transitions-as-run-b0: the as-run reproduction's own point between its grid
+# velocities at b = 0 (examples/ringl2012/transitions-as-run-b0.toml).
 PERIODIC = ["reproduction-central", "reproduction-peripheral", "reproduction-phase", "reproduction-transitions",
-            "reproduction-baverage"]
+            "transitions-as-run-b0", "reproduction-baverage"]
 OPEN = "reproduction-open"
 FIGURES = ["figure1", "figure7"]  # the picture figures' runs (examples/ringl2012/figure1.toml, figure7.toml)
 SURVIVOR_PURITY = 0.9  # a fragment "is" original cluster c when this share of its grains comes from c
