@@ -115,16 +115,7 @@ template <bool Uniform>
 inline void evaluate_lane(const ContactModel& law, const UniformPair& u, ContactBlock& __restrict in,
                           BlockForces& __restrict out, int k) {
   const ContactGeometry g = block_geometry(in, in, lane_radii<Uniform>(u, in, k), k);
-  const ContactForces f = law.evaluate(g, lane_inertia<Uniform>(u, in, k));
-  out.fx[k] = f.force_i.x;
-  out.fy[k] = f.force_i.y;
-  out.fz[k] = f.force_i.z;
-  out.tix[k] = f.torque_i.x;
-  out.tiy[k] = f.torque_i.y;
-  out.tiz[k] = f.torque_i.z;
-  out.tjx[k] = f.torque_j.x;
-  out.tjy[k] = f.torque_j.y;
-  out.tjz[k] = f.torque_j.z;
+  store_lane(out, k, law.evaluate(g, lane_inertia<Uniform>(u, in, k)));
 }
 
 template <bool Uniform>
