@@ -2,9 +2,12 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <map>
 
 #include "common.hpp"
 #include "core/error.hpp"
+#include "experiments/two_grain.hpp"
+#include "io/config.hpp"
 #include "sweep/outcome_table.hpp"
 #include "sweep/outcome_table_writer.hpp"
 #include "sweep/study_results.hpp"
@@ -28,6 +31,26 @@ std::string table_path(const std::string& out, const std::string& study_dir, Tab
   return out;
 }
 
+// E_break of each run's material and law: the dimer's (m/4) v_frag^2
+// (experiments/two_grain.hpp), measured with two-grain runs from its job's
+// config.toml once per distinct material and model settings.
+BreakEnergyOf measured_break_energy(const std::string& study_dir) {
+  auto cache = std::make_shared<std::map<std::string, double>>();
+  return [cache, study_dir](const StudyRun& run) {
+    const auto& config = run.result.at("config");
+    const std::string key = config.at("material").dump() + config.at("model").dump();
+    if (const auto it = cache->find(key); it != cache->end()) return it->second;
+    const fs::path file = fs::path(study_dir) / "jobs" / run.job / "config.toml";
+    if (!fs::is_regular_file(file))
+      throw InputError("study folder", study_dir,
+                       "jobs/" + run.job + "/config.toml is missing (the table measures E_break from it)");
+    const Config c = load_config(file.string(), {});
+    const double e = find_fragmentation_velocity(c.material, c.model, 1e-4, c.run.allow_long_run).break_energy;
+    cache->emplace(key, e);
+    return e;
+  };
+}
+
 }  // namespace
 
 void register_table(CLI::App& app) {
@@ -48,7 +71,7 @@ void register_table(CLI::App& app) {
     const TableFormat format = parse_table_format(opts->format);
     const StudyResults study = load_study_results(opts->dir);
     check_damaged(study, opts->dir, opts->skip_damaged);
-    const OutcomeTable table = outcome_table(study, opts->dir);
+    const OutcomeTable table = outcome_table(study, opts->dir, measured_break_energy(opts->dir));
     const std::string path = table_path(opts->out, opts->dir, format);
     write_outcome_table(table, format, path);
     fmt::print("outcome table of {} finished jobs (of {}): {} rows in {}\n", table.runs, table.jobs,

@@ -54,6 +54,7 @@ struct RunOutcome {
   std::optional<Second> second;
   double impact_energy = 0.0;        // E_imp [J]
   double rolling_energy = 0.0;       // E_roll of the run's material [J]
+  std::optional<double> break_energy;  // E_break of its material and law [J], where measured
 };
 
 // Configuration keys a row's partners, v, b and seeds stand for: not conditions.
@@ -182,7 +183,8 @@ RunOutcome run_outcome(const StudyRun& run, const std::string& conditions) {
 
 // Every finished run's outcome; a results.json without the keys the table
 // reads is an InputError naming it.
-std::vector<RunOutcome> run_outcomes(const StudyResults& study, const std::string& study_dir) {
+std::vector<RunOutcome> run_outcomes(const StudyResults& study, const std::string& study_dir,
+                                     const BreakEnergyOf& break_energy_of) {
   const auto conditions = conditions_by_job(study.manifest);
   std::vector<RunOutcome> out;
   for (const StudyRun& run : study.runs) {
@@ -193,6 +195,7 @@ std::vector<RunOutcome> run_outcomes(const StudyResults& study, const std::strin
       throw InputError("study folder", study_dir,
                        "jobs/" + run.job + "/results.json is not a collision's results (" + e.what() + ")");
     }
+    if (break_energy_of) out.back().break_energy = break_energy_of(run);
   }
   return out;
 }
@@ -302,6 +305,15 @@ OutcomeRow row_of_b(const std::vector<const RunOutcome*>& runs, const SizeBins& 
   }
   row.impact_energy = mean_stdev(energy);
   row.impact_energy_per_rolling = mean_stdev(per_rolling);
+  row.has_break_energy = std::all_of(runs.begin(), runs.end(), [](const RunOutcome* r) { return r->break_energy; });
+  if (row.has_break_energy) {
+    std::vector<double> per_breaking;
+    for (const RunOutcome* r : runs)
+      per_breaking.push_back(r->impact_energy /
+                             (static_cast<double>(r->partners.n_a + r->partners.n_b) * *r->break_energy));
+    row.break_energy = mean_of(runs, [](const RunOutcome& r) { return *r.break_energy; });
+    row.impact_energy_per_breaking = mean_stdev(per_breaking);
+  }
   return row;
 }
 
@@ -441,14 +453,21 @@ OutcomeRow average_over_b(const std::vector<OutcomeRow>& rows, const SizeBins& b
   // The impact energy does not depend on b: the mixture over every run of the rows.
   avg.impact_energy = mixture_of(all, runs, [](const OutcomeRow& r) { return r.impact_energy; });
   avg.impact_energy_per_rolling = mixture_of(all, runs, [](const OutcomeRow& r) { return r.impact_energy_per_rolling; });
+  avg.has_break_energy = std::all_of(rows.begin(), rows.end(), [](const OutcomeRow& r) { return r.has_break_energy; });
+  if (avg.has_break_energy) {
+    avg.break_energy = weighted_mean_of(rows, runs, [](const OutcomeRow& r) { return r.break_energy; });
+    avg.impact_energy_per_breaking =
+        mixture_of(all, runs, [](const OutcomeRow& r) { return r.impact_energy_per_breaking; });
+  }
   return avg;
 }
 
-OutcomeTable outcome_table(const StudyResults& study, const std::string& study_dir) {
+OutcomeTable outcome_table(const StudyResults& study, const std::string& study_dir,
+                           const BreakEnergyOf& break_energy_of) {
   if (study.runs.empty())
     throw InputError("study folder", study_dir,
                      "has no finished jobs (no jobs/<id>/results.json): run `dustsim sweep` into it first");
-  const std::vector<RunOutcome> outcomes = run_outcomes(study, study_dir);
+  const std::vector<RunOutcome> outcomes = run_outcomes(study, study_dir, break_energy_of);
   OutcomeTable table;
   table.study = study.manifest.value("name", std::string());
   table.jobs = study.jobs;

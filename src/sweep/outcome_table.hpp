@@ -6,6 +6,7 @@
 // the total mass M of both partners are dimensionless.
 #include <compare>
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -95,7 +96,18 @@ struct OutcomeRow {
   // E_imp / (N E_roll), N = n_a + n_b, E_roll = 6 pi^2 gamma R_red xi of the
   // run's own material (docs/model.md, "Derived constants").
   MeanStdev impact_energy_per_rolling;
+  // E_break = (m/4) v_frag^2 of the runs' material and law (the dimer's,
+  // experiments/two_grain.hpp), mean over runs, and E_imp / (N E_break);
+  // empty (has_break_energy false) where the table was made without them.
+  bool has_break_energy = false;
+  double break_energy = 0.0;            // [J]
+  MeanStdev impact_energy_per_breaking;
 };
+
+// E_break [J] of a run's material and contact law, for the table's
+// impact_energy_per_breaking: the caller measures it (the CLI with the
+// dimer's two-grain runs, once per material and law).
+using BreakEnergyOf = std::function<double(const StudyRun&)>;
 
 // The impact energy of two partners of n_a and n_b grains of mass m_0 [kg]
 // at relative speed v [m/s]: E_imp = (1/2) mu v^2 with the reduced mass
@@ -112,7 +124,9 @@ struct OutcomeTable {
 
 // The table of a study's finished runs. Throws InputError naming the study
 // folder if it has no finished run, or a job whose results.json lacks a key.
-OutcomeTable outcome_table(const StudyResults& study, const std::string& study_dir);
+// With break_energy_of, each run's E_break (else those columns are empty).
+OutcomeTable outcome_table(const StudyResults& study, const std::string& study_dir,
+                           const BreakEnergyOf& break_energy_of = {});
 
 // The average over b of the rows of one partners and v (b ascending, their
 // distributions in `bins`), with

@@ -24,28 +24,19 @@ struct Column {
 
 json optional(const std::optional<double>& x) { return x ? json(*x) : json(nullptr); }
 
-// A remnant or transfer statistic: null where no run of the row has a remnant.
-std::function<json(const OutcomeRow&)> remnant(double MeanStdev::*part, MeanStdev OutcomeRow::*stat) {
-  return [=](const OutcomeRow& r) { return r.remnant_runs > 0 ? json((r.*stat).*part) : json(nullptr); };
-}
+// Whether a row has a statistic: always, or only where some of its runs
+// have what it describes (a remnant, a second-largest fragment, E_break).
+using Present = bool (*)(const OutcomeRow&);
+bool always(const OutcomeRow&) { return true; }
+bool with_remnant(const OutcomeRow& r) { return r.remnant_runs > 0; }
+bool with_second(const OutcomeRow& r) { return r.second_runs > 0; }
+bool with_break_energy(const OutcomeRow& r) { return r.has_break_energy; }
 
-// Mean and standard deviation columns of a statistic of the second-largest
-// fragment: null where no run of the row has one of more than 10 grains.
-void add_second(std::vector<Column>& cols, const std::string& name, const std::string& unit,
-                const std::string& definition, MeanStdev OutcomeRow::*stat) {
-  const auto get = [=](double MeanStdev::*part) -> std::function<json(const OutcomeRow&)> {
-    return [=](const OutcomeRow& r) { return r.second_runs > 0 ? json((r.*stat).*part) : json(nullptr); };
-  };
-  cols.push_back({name + "_mean", unit, "mean over runs of " + definition, get(&MeanStdev::mean)});
-  cols.push_back({name + "_std", unit, "standard deviation over runs of " + definition, get(&MeanStdev::stdev)});
-}
-
-// Mean and standard deviation columns of one statistic.
+// Mean and standard deviation columns of one statistic (null where the row lacks it).
 void add_mean_stdev(std::vector<Column>& cols, const std::string& name, const std::string& unit,
-                    const std::string& definition, MeanStdev OutcomeRow::*stat, bool of_remnant) {
+                    const std::string& definition, MeanStdev OutcomeRow::*stat, Present present = always) {
   const auto get = [=](double MeanStdev::*part) -> std::function<json(const OutcomeRow&)> {
-    if (of_remnant) return remnant(part, stat);
-    return [=](const OutcomeRow& r) { return json((r.*stat).*part); };
+    return [=](const OutcomeRow& r) { return present(r) ? json((r.*stat).*part) : json(nullptr); };
   };
   cols.push_back({name + "_mean", unit, "mean over runs of " + definition, get(&MeanStdev::mean)});
   cols.push_back({name + "_std", unit, "standard deviation over runs of " + definition, get(&MeanStdev::stdev)});
@@ -98,14 +89,14 @@ const std::vector<Column>& columns() {
         {"all_settled", "", "true: every run behind the row settled; false: some verdicts may still change",
          [](const OutcomeRow& r) { return json(r.unsettled_runs == 0); }},
     };
-    add_mean_stdev(c, "m1_fraction", "1", "the largest fragment's mass over M", &OutcomeRow::m1, false);
-    add_mean_stdev(c, "m2_fraction", "1", "the second-largest fragment's mass over M", &OutcomeRow::m2, false);
+    add_mean_stdev(c, "m1_fraction", "1", "the largest fragment's mass over M", &OutcomeRow::m1);
+    add_mean_stdev(c, "m2_fraction", "1", "the second-largest fragment's mass over M", &OutcomeRow::m2);
     add_mean_stdev(c, "largest_over_larger", "1",
                    "N1 / N_larger, the largest fragment's mass over the larger partner's",
-                   &OutcomeRow::largest_over_larger, false);
+                   &OutcomeRow::largest_over_larger);
     add_mean_stdev(c, "growth_efficiency", "1",
                    "the growth efficiency (N1 - N_larger) / N_smaller of Wada et al. (2013)",
-                   &OutcomeRow::growth_efficiency, false);
+                   &OutcomeRow::growth_efficiency);
     c.push_back({"tau", "1", "F(s) = C s^-tau fitted to fragments per unit size, log2 bins centred at s <= 100",
                  [](const OutcomeRow& r) { return r.fit.ok ? json(r.fit.tau) : json(nullptr); }});
     c.push_back({"tau_err", "1", "standard error of tau (3 or more bins)",
@@ -114,25 +105,30 @@ const std::vector<Column>& columns() {
     c.push_back({"remnant_runs", "", "runs whose largest fragment has more than 10 grains",
                  [](const OutcomeRow& r) { return json(r.remnant_runs); }});
     add_mean_stdev(c, "remnant_filling_factor", "1", "the largest fragment's mean local filling factor",
-                   &OutcomeRow::remnant_filling_factor, true);
+                   &OutcomeRow::remnant_filling_factor, with_remnant);
     add_mean_stdev(c, "remnant_radius", "m", "the largest fragment's bounding radius", &OutcomeRow::remnant_radius,
-                   true);
+                   with_remnant);
     add_mean_stdev(c, "remnant_radius_of_gyration", "m", "the largest fragment's radius of gyration",
-                   &OutcomeRow::remnant_radius_of_gyration, true);
+                   &OutcomeRow::remnant_radius_of_gyration, with_remnant);
     add_mean_stdev(c, "transfer_mass", "kg", "the smaller partner's mass in the largest fragment",
-                   &OutcomeRow::transfer_mass, true);
+                   &OutcomeRow::transfer_mass, with_remnant);
     add_mean_stdev(c, "transfer_fraction", "1", "the smaller partner's mass in the largest fragment over its mass",
-                   &OutcomeRow::transfer_fraction, true);
+                   &OutcomeRow::transfer_fraction, with_remnant);
     c.push_back({"second_runs", "", "runs whose second-largest fragment has more than 10 grains",
                  [](const OutcomeRow& r) { return json(r.second_runs); }});
-    add_second(c, "second_filling_factor", "1", "the second-largest fragment's mean local filling factor",
-               &OutcomeRow::second_filling_factor);
-    add_second(c, "second_radius", "m", "the second-largest fragment's bounding radius", &OutcomeRow::second_radius);
+    add_mean_stdev(c, "second_filling_factor", "1", "the second-largest fragment's mean local filling factor",
+                   &OutcomeRow::second_filling_factor, with_second);
+    add_mean_stdev(c, "second_radius", "m", "the second-largest fragment's bounding radius",
+                   &OutcomeRow::second_radius, with_second);
     add_mean_stdev(c, "impact_energy", "J", "E_imp = (1/2) mu v^2, mu = m_0 n_a n_b / (n_a + n_b)",
-                   &OutcomeRow::impact_energy, false);
+                   &OutcomeRow::impact_energy);
     add_mean_stdev(c, "impact_energy_per_rolling", "1",
                    "E_imp / (N E_roll), N = n_a + n_b, E_roll = 6 pi^2 gamma R_red xi of the run's material",
-                   &OutcomeRow::impact_energy_per_rolling, false);
+                   &OutcomeRow::impact_energy_per_rolling);
+    c.push_back({"break_energy", "J", "E_break = (m/4) v_frag^2 of the dimer of the runs' material and law",
+                 [](const OutcomeRow& r) { return r.has_break_energy ? json(r.break_energy) : json(nullptr); }});
+    add_mean_stdev(c, "impact_energy_per_breaking", "1", "E_imp / (N E_break), N = n_a + n_b",
+                   &OutcomeRow::impact_energy_per_breaking, with_break_energy);
     return c;
   }();
   return cols;

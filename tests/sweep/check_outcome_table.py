@@ -118,7 +118,7 @@ def per_run(r, bins):
         "over_larger": r["n1"] / larger, "efficiency": (r["n1"] - larger) / smaller,
         "fractions": fractions, "rest": rest, "remnant": None, "second": None,
         "impact_offset": r["impact_offset"],
-        "e_imp": e_imp, "e_imp_roll": e_imp / ((n_a + n_b) * e_roll),
+        "e_imp": e_imp, "e_imp_roll": e_imp / ((n_a + n_b) * e_roll), "n": n_a + n_b,
     }
     if r["n2"] > LARGE_FRAGMENT and len(r["large_fragments"]) > 1:
         f = r["large_fragments"][1]
@@ -346,6 +346,13 @@ def main():
                     tol = max(1e-12, 1e-9 * abs(mean_of)) if mean_of else 1e-12
                     close(got[name], value, f"{what} {name}", abs_tol=tol)
             close(got["mass_ratio"], min(key[0], key[1]) / max(key[0], key[1]), f"{what} mass_ratio")
+            # E_imp / (N E_break) with the row's E_break (one material and law per row).
+            if got["break_energy"] is None:
+                fail(f"{what}: no break_energy")
+            runs = [r for rb, rs in by_b.items() if b is None or rb == b for r in rs]
+            close(got["impact_energy_per_breaking_mean"],
+                  mean([r["e_imp"] / (r["n"] * got["break_energy"]) for r in runs]),
+                  f"{what} impact_energy_per_breaking_mean")
             sticking_values.add(got["sticking_probability"])
             checked += 1
     if checked != len(json_rows):

@@ -33,6 +33,18 @@ grep -q "outcome table of 24 finished jobs (of 24): 16 rows" "$work/table-csv.lo
 "$python" "$src/tests/sweep/check_outcome_table.py" "$study" "$work/table.csv" "$work/table.json" \
   "$study/report/tau.csv"
 
+# E_break is the dimer's of the runs' material and law (dustsim vfrag on a job's config).
+job=$(ls "$study/jobs" | head -n 1)
+"$dustsim" vfrag --config "$study/jobs/$job/config.toml" --json > "$work/vfrag.json"
+"$python" - "$work/vfrag.json" "$work/table.json" <<'EOF'
+import json, math, sys
+e_break = json.load(open(sys.argv[1]))["e_break"]
+rows = json.load(open(sys.argv[2]))["rows"]
+bad = [r["break_energy"] for r in rows if not math.isclose(r["break_energy"], e_break, rel_tol=1e-12)]
+if bad:
+    sys.exit(f"FAIL: break_energy {bad[:3]} against dustsim vfrag's {e_break}")
+EOF
+
 # 2. The default path.
 "$dustsim" table "$study" > /dev/null
 cmp -s "$study/report/outcome_table.csv" "$work/table.csv" || fail "the default table differs from --out's"

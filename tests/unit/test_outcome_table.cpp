@@ -408,6 +408,24 @@ TEST(OutcomeTable, CoagulationColumnsFromTheRuns) {
   EXPECT_NEAR(avg.impact_energy_per_rolling.mean, r.impact_energy_per_rolling.mean, 1e-12 * e_imp / e_roll);
   EXPECT_EQ(avg.second_runs, 2u);
   EXPECT_NEAR(avg.mass_fraction_rest[b10], r.mass_fraction_rest[b10], 1e-15);
+  // Without a measured E_break its columns are empty; with one, E_imp / (N E_break).
+  EXPECT_FALSE(r.has_break_energy);
+  EXPECT_FALSE(avg.has_break_energy);
+  const double e_break = 2.7e-17;
+  int asked = 0;
+  const OutcomeTable with = outcome_table(study_of(three_seeds()), "synthetic", [&](const StudyRun&) {
+    ++asked;
+    return e_break;
+  });
+  EXPECT_EQ(asked, 3);
+  const OutcomeRow& rb = row_at(with, 0.0);
+  ASSERT_TRUE(rb.has_break_energy);
+  EXPECT_DOUBLE_EQ(rb.break_energy, e_break);  // the mean of three equal values
+  EXPECT_NEAR(rb.impact_energy_per_breaking.mean, e_imp / (200.0 * e_break), 1e-12 * e_imp / (200.0 * e_break));
+  EXPECT_TRUE(average_row(with).has_break_energy);
+  const json j = outcome_table_json(with);
+  EXPECT_DOUBLE_EQ(j["rows"][0]["break_energy"].get<double>(), e_break);
+  EXPECT_TRUE(outcome_table_json(t)["rows"][0]["impact_energy_per_breaking_mean"].is_null());
 }
 
 TEST(OutcomeTableWriter, CsvStartsWithTheSchemaVersionAndHasOneCellPerColumn) {
