@@ -29,6 +29,7 @@ from typing import Any, Optional, Union
 
 from . import _dustsim
 from ._dustsim import InputError, SimulationError
+from .interpolate import outcome_at
 from .programs import analyze, executable, sweep, table
 from .progress import Progress, reporter
 from .runs import load_run, load_study, read_grains, read_table, write_grains
@@ -36,7 +37,7 @@ from .runs import load_run, load_study, read_grains, read_table, write_grains
 InputError.__module__ = SimulationError.__module__ = "dustsim"
 __version__ = _dustsim.__version__
 __all__ = ["material", "config", "grow", "collide", "load_run", "load_study", "read_grains", "read_table",
-           "write_grains", "sweep", "analyze", "table", "executable", "InputError", "SimulationError", "UnsettledWarning"]
+           "write_grains", "sweep", "analyze", "table", "outcome_at", "executable", "InputError", "SimulationError", "UnsettledWarning"]
 
 # A configuration: a TOML file's path, or a dict of sections ({"collision": {"speed": 5}}).
 Config = Union[str, "os.PathLike[str]", dict[str, Any]]

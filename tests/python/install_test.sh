@@ -12,7 +12,7 @@ mkdir -p "$work/prefix" "$work/elsewhere"
 cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
 prefix=$work/prefix
 [ -x "$prefix/bin/dustsim" ] || { echo "FAIL: no $prefix/bin/dustsim"; exit 1; }
-for f in __init__.py programs.py progress.py runs.py _paths.py py.typed _dustsim.pyi; do
+for f in __init__.py interpolate.py programs.py progress.py runs.py _paths.py py.typed _dustsim.pyi; do
   [ -e "$prefix/$python_dir/dustsim/$f" ] || { echo "FAIL: $f not installed"; exit 1; }
 done
 cp "$source/tests/sweep/tiny-study.toml" "$work/elsewhere/study.toml"
@@ -51,6 +51,19 @@ summary = dustsim.sweep("study.toml", out="study", parallel=2)
 check(summary["failed"] == 0 and summary["ran"] == summary["jobs"], f"sweep: {summary}")
 table = dustsim.table("study")
 check(table["schema_version"] == 4 and table["runs"] == summary["jobs"], "table: the study's outcome table")
+# The interpolating reader on it: at a sampled point the row's value, between
+# two speeds in log v, and no extrapolation.
+row = [r for r in table["rows"] if r["v"] == 5.0 and r["b_over_R"] == 0.0][0]
+check(dustsim.outcome_at(table, "m1_fraction_mean", v=5.0, b=0.0) == row["m1_fraction_mean"],
+      "outcome_at: a sampled point gives its row's value")
+mid = dustsim.outcome_at(table, "m1_fraction_mean", v=(5.0 * 40.0) ** 0.5)
+ends = [r["m1_fraction_mean"] for r in table["rows"] if r["averaged_over_b"] and r["v"] in (5.0, 40.0)]
+check(abs(mid - sum(ends) / 2) < 1e-12, f"outcome_at: the geometric mean speed gives the mean of its ends ({mid})")
+try:
+    dustsim.outcome_at(table, "m1_fraction_mean", v=80.0)
+    check(False, "outcome_at beyond the sampled speeds raises")
+except ValueError as e:
+    check("does not extrapolate" in str(e), f"outcome_at refuses to extrapolate ({e})")
 try:
     dustsim.table("no-such-study")
     check(False, "table of a missing folder raises")
