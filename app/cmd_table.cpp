@@ -55,7 +55,7 @@ BreakEnergyOf measured_break_energy(const std::string& study_dir) {
 
 void register_table(CLI::App& app) {
   struct Options {
-    std::string dir, out, format = "csv";
+    std::string dir, out, format = "csv", units = "si";
     bool skip_damaged = false;
   };
   auto opts = std::make_shared<Options>();
@@ -64,16 +64,19 @@ void register_table(CLI::App& app) {
   cmd->add_option("STUDY_DIR", opts->dir, "The study folder a sweep wrote")->required();
   cmd->add_option("--out", opts->out, "Table file (default STUDY_DIR/report/outcome_table.csv or .json)");
   cmd->add_option("--format", opts->format, "csv or json")->capture_default_str();
+  cmd->add_option("--units", opts->units, "si or cgs: the units of the dimensional columns (docs/tables.md)")
+      ->capture_default_str();
   cmd->add_flag("--skip-damaged", opts->skip_damaged,
                 "Leave out jobs whose results.json is damaged (else they are an error naming each)");
   cmd->callback([opts] {
     // Every check before anything is written.
     const TableFormat format = parse_table_format(opts->format);
+    const TableUnits units = parse_table_units(opts->units);
     const StudyResults study = load_study_results(opts->dir);
     check_damaged(study, opts->dir, opts->skip_damaged);
     const OutcomeTable table = outcome_table(study, opts->dir, measured_break_energy(opts->dir));
     const std::string path = table_path(opts->out, opts->dir, format);
-    write_outcome_table(table, format, path);
+    write_outcome_table(table, format, path, units);
     fmt::print("outcome table of {} finished jobs (of {}): {} rows in {}\n", table.runs, table.jobs,
                table.rows.size(), path);
   });

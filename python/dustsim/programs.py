@@ -61,17 +61,20 @@ def sweep(study: PathLike, out: Optional[PathLike] = None, quick: bool = False, 
 
 
 def table(study_dir: PathLike, out: Optional[PathLike] = None, format: str = "json",
-          skip_damaged: bool = False) -> Any:
+          skip_damaged: bool = False, units: str = "si") -> Any:
     """The outcome table of a study folder (docs/tables.md), written by
     `dustsim table` to `out` (default STUDY_DIR/report/outcome_table.<format>)
-    and read back with read_table: a dict (json) or a DataFrame (csv)."""
+    and read back with read_table: a dict (json) or a DataFrame (csv).
+    units: "si" or "cgs" (cm, g, erg, cm/s for the dimensional columns)."""
     from .runs import read_table
     if format not in ("csv", "json"):
         raise _dustsim.InputError(f"format = {format!r}: must be \"csv\" or \"json\"")
+    if units not in ("si", "cgs"):
+        raise _dustsim.InputError(f"units = {units!r}: must be \"si\" or \"cgs\"")
     target = pathlib.Path(out) if out is not None else pathlib.Path(study_dir, "report", f"outcome_table.{format}")
     if out is None and pathlib.Path(study_dir, "jobs").is_dir():
         target.parent.mkdir(exist_ok=True)  # where `dustsim report` also writes
-    args = ["table", os.fspath(study_dir), "--format", format, "--out", str(target)]
+    args = ["table", os.fspath(study_dir), "--format", format, "--units", units, "--out", str(target)]
     if skip_damaged:
         args.append("--skip-damaged")
     _run(args)

@@ -134,6 +134,34 @@ const std::vector<Column>& columns() {
   return cols;
 }
 
+// A column's unit in the table's units and the factor its SI values take.
+struct UnitIn {
+  std::string unit;
+  double factor;
+};
+
+UnitIn unit_in(const std::string& si, TableUnits units) {
+  if (units == TableUnits::si) return {si, 1.0};
+  if (si == "m") return {"cm", 1e2};
+  if (si == "kg") return {"g", 1e3};
+  if (si == "J") return {"erg", 1e7};
+  if (si == "m/s") return {"cm/s", 1e2};
+  return {si, 1.0};  // dimensionless, grains, text
+}
+
+// A cell's value in the table's units (numbers and lists of numbers scaled).
+json scaled(const json& v, double factor) {
+  if (factor == 1.0 || v.is_null() || v.is_boolean() || v.is_string()) return v;
+  if (v.is_array()) {
+    json out = json::array();
+    for (const auto& x : v) out.push_back(scaled(x, factor));
+    return out;
+  }
+  return json(v.get<double>() * factor);
+}
+
+const char* units_name(TableUnits units) { return units == TableUnits::si ? "SI" : "CGS"; }
+
 // The column name of size bin k of a distribution ("mass_fraction", "mass_fraction_rest").
 std::string bin_column(const std::string& distribution, const SizeBins& bins, std::size_t k) {
   return fmt::format("{}_{}_{}", distribution, bins.low[k], bins.high[k]);
@@ -178,12 +206,18 @@ TableFormat parse_table_format(const std::string& name) {
 
 std::string table_extension(TableFormat format) { return format == TableFormat::csv ? "csv" : "json"; }
 
-std::string outcome_table_csv(const OutcomeTable& table) {
+TableUnits parse_table_units(const std::string& name) {
+  if (name == "si") return TableUnits::si;
+  if (name == "cgs") return TableUnits::cgs;
+  throw InputError("--units", name, "must be \"si\" or \"cgs\"");
+}
+
+std::string outcome_table_csv(const OutcomeTable& table, TableUnits units) {
   const json code = version_json();
   std::string text = fmt::format("# dustsim-outcome-table schema_version={} (docs/tables.md)\n",
                                  kOutcomeTableSchemaVersion);
-  text += fmt::format("# study={} runs={} jobs={} dustsim={} ({})\n", table.study, table.runs, table.jobs,
-                      code["version"].get<std::string>(), code["git"].get<std::string>());
+  text += fmt::format("# study={} runs={} jobs={} dustsim={} ({}) units={}\n", table.study, table.runs, table.jobs,
+                      code["version"].get<std::string>(), code["git"].get<std::string>(), units_name(units));
   std::vector<std::string> header;
   for (const Column& c : columns()) header.push_back(c.name);
   for (const char* d : {"mass_fraction", "mass_fraction_rest"})
@@ -191,7 +225,7 @@ std::string outcome_table_csv(const OutcomeTable& table) {
   text += join(header, ',') + "\n";
   for (const OutcomeRow& r : table.rows) {
     std::vector<std::string> cells;
-    for (const Column& c : columns()) cells.push_back(csv_cell(c.value(r)));
+    for (const Column& c : columns()) cells.push_back(csv_cell(scaled(c.value(r), unit_in(c.unit, units).factor)));
     for (double f : r.mass_fraction) cells.push_back(csv_cell(json(f)));
     for (double f : r.mass_fraction_rest) cells.push_back(csv_cell(json(f)));
     text += join(cells, ',') + "\n";
@@ -199,17 +233,18 @@ std::string outcome_table_csv(const OutcomeTable& table) {
   return text;
 }
 
-json outcome_table_json(const OutcomeTable& table) {
+json outcome_table_json(const OutcomeTable& table, TableUnits units) {
   json bins = json::array(), cols = json::array(), rows = json::array();
   for (std::size_t k = 0; k < table.bins.count(); ++k) bins.push_back({{"low", table.bins.low[k]}, {"high", table.bins.high[k]}});
-  for (const Column& c : columns()) cols.push_back({{"name", c.name}, {"unit", c.unit}, {"definition", c.definition}});
+  for (const Column& c : columns())
+    cols.push_back({{"name", c.name}, {"unit", unit_in(c.unit, units).unit}, {"definition", c.definition}});
   cols.push_back({{"name", "mass_fraction"}, {"unit", "1"},
                   {"definition", "mean over runs of the fraction of M in fragments of each size bin"}});
   cols.push_back({{"name", "mass_fraction_rest"}, {"unit", "1"},
                   {"definition", "the same without the two largest fragments"}});
   for (const OutcomeRow& r : table.rows) {
     json row = json::object();
-    for (const Column& c : columns()) row[c.name] = c.value(r);
+    for (const Column& c : columns()) row[c.name] = scaled(c.value(r), unit_in(c.unit, units).factor);
     row["mass_fraction"] = r.mass_fraction;
     row["mass_fraction_rest"] = r.mass_fraction_rest;
     rows.push_back(std::move(row));
@@ -220,14 +255,15 @@ json outcome_table_json(const OutcomeTable& table) {
           {"runs", table.runs},
           {"jobs", table.jobs},
           {"code", version_json()},
+          {"units", units_name(units)},
           {"size_bins", bins},
           {"columns", cols},
           {"rows", rows}};
 }
 
-void write_outcome_table(const OutcomeTable& table, TableFormat format, const std::string& path) {
-  write_text_atomically(path, format == TableFormat::csv ? outcome_table_csv(table)
-                                                         : outcome_table_json(table).dump(2) + "\n");
+void write_outcome_table(const OutcomeTable& table, TableFormat format, const std::string& path, TableUnits units) {
+  write_text_atomically(path, format == TableFormat::csv ? outcome_table_csv(table, units)
+                                                         : outcome_table_json(table, units).dump(2) + "\n");
 }
 
 }  // namespace dustsim

@@ -6,8 +6,9 @@
 //         line 3 the column names, then one line per row; text quoted where
 //         it holds a comma or a quote; an empty cell has no value.
 //   JSON: {"schema": "dustsim-outcome-table", "schema_version": 4, "study",
-//         "runs", "jobs", "code", "size_bins", "columns" (name, unit,
+//         "runs", "jobs", "code", "units", "size_bins", "columns" (name, unit,
 //         definition), "rows"}; a row's mass_fraction is an array over size_bins.
+//   CSV line 2 ends with " units=SI" or " units=CGS".
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -18,15 +19,23 @@ namespace dustsim {
 
 enum class TableFormat { csv, json };
 
+// The units of the table's dimensional columns: SI (m, kg, J, m/s), or CGS
+// for coagulation codes that work in it (cm, g, erg, cm/s).
+enum class TableUnits { si, cgs };
+
+// "si" or "cgs"; anything else is an InputError naming --units.
+TableUnits parse_table_units(const std::string& name);
+
 // "csv" or "json"; anything else is an InputError naming --format.
 TableFormat parse_table_format(const std::string& name);
 // The file name extension of a format: "csv" or "json".
 std::string table_extension(TableFormat format);
 
-std::string outcome_table_csv(const OutcomeTable& table);
-nlohmann::json outcome_table_json(const OutcomeTable& table);
+std::string outcome_table_csv(const OutcomeTable& table, TableUnits units = TableUnits::si);
+nlohmann::json outcome_table_json(const OutcomeTable& table, TableUnits units = TableUnits::si);
 
 // Writes the table to `path` atomically (io/atomic_file.hpp).
-void write_outcome_table(const OutcomeTable& table, TableFormat format, const std::string& path);
+void write_outcome_table(const OutcomeTable& table, TableFormat format, const std::string& path,
+                         TableUnits units = TableUnits::si);
 
 }  // namespace dustsim

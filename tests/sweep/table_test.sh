@@ -45,6 +45,25 @@ if bad:
     sys.exit(f"FAIL: break_energy {bad[:3]} against dustsim vfrag's {e_break}")
 EOF
 
+# CGS: the dimensional columns scaled (m -> cm, kg -> g, J -> erg, m/s -> cm/s), the rest as in SI.
+"$dustsim" table "$study" --format json --units cgs --out "$work/table-cgs.json" > /dev/null
+"$python" - "$work/table.json" "$work/table-cgs.json" <<'EOF'
+import json, math, sys
+si, cgs = (json.load(open(p)) for p in sys.argv[1:3])
+factor = {"m": 1e2, "kg": 1e3, "J": 1e7, "m/s": 1e2}
+label = {"m": "cm", "kg": "g", "J": "erg", "m/s": "cm/s"}
+assert si["units"] == "SI" and cgs["units"] == "CGS", (si["units"], cgs["units"])
+for c_si, c_cgs in zip(si["columns"], cgs["columns"]):
+    assert c_cgs["unit"] == label.get(c_si["unit"], c_si["unit"]), (c_si, c_cgs)
+    f = factor.get(c_si["unit"], 1.0)
+    for a, b in zip(si["rows"], cgs["rows"]):
+        x, y = a[c_si["name"]], b[c_si["name"]]
+        if isinstance(x, (int, float)) and not isinstance(x, bool):
+            assert math.isclose(y, f * x, rel_tol=1e-12, abs_tol=0.0), (c_si["name"], x, y)
+        else:
+            assert x == y, (c_si["name"], x, y)
+EOF
+
 # 2. The default path.
 "$dustsim" table "$study" > /dev/null
 cmp -s "$study/report/outcome_table.csv" "$work/table.csv" || fail "the default table differs from --out's"
@@ -64,6 +83,7 @@ cp "$study/manifest.json" "$work/no-jobs/"
 expect_error "has no manifest.json" "$work/e1.csv" "$work/not-a-study"
 expect_error "has no finished jobs" "$work/e2.csv" "$work/no-jobs"
 expect_error '--format = xml: must be "csv" or "json"' "$work/e3.csv" "$study" --format xml
+expect_error '--units = furlong: must be "si" or "cgs"' "$work/e5.csv" "$study" --units furlong
 expect_error "its folder does not exist" "$work/no-such-folder/t.csv" "$study"
 [ ! -e "$work/no-jobs/report" ] || fail "a failed table made a report folder"
 echo "table tests passed"

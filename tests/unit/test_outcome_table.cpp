@@ -10,6 +10,7 @@
 #include <numbers>
 #include <numeric>
 #include <sstream>
+#include <tuple>
 
 #include "core/error.hpp"
 #include "support/temp_path.hpp"
@@ -426,6 +427,33 @@ TEST(OutcomeTable, CoagulationColumnsFromTheRuns) {
   const json j = outcome_table_json(with);
   EXPECT_DOUBLE_EQ(j["rows"][0]["break_energy"].get<double>(), e_break);
   EXPECT_TRUE(outcome_table_json(t)["rows"][0]["impact_energy_per_breaking_mean"].is_null());
+}
+
+// CGS: lengths in cm, masses in g, energies in erg, speeds in cm/s; the
+// dimensionless columns and the grain counts as in SI.
+TEST(OutcomeTableWriter, CgsScalesTheDimensionalColumnsAndNamesTheirUnits) {
+  const OutcomeTable t = outcome_table(study_of(three_seeds()), "synthetic");
+  const json si = outcome_table_json(t), cgs = outcome_table_json(t, TableUnits::cgs);
+  EXPECT_EQ(si["units"], "SI");
+  EXPECT_EQ(cgs["units"], "CGS");
+  const auto unit_of = [](const json& j, const std::string& name) {
+    for (const auto& c : j["columns"])
+      if (c["name"] == name) return c["unit"].get<std::string>();
+    return std::string("?");
+  };
+  for (const auto& [name, unit, factor] :
+       {std::tuple{"total_mass", "g", 1e3}, {"radius_a", "cm", 1e2}, {"remnant_radius_mean", "cm", 1e2},
+        {"impact_energy_mean", "erg", 1e7}, {"v", "cm/s", 1e2}, {"transfer_mass_mean", "g", 1e3},
+        {"sticking_probability", "1", 1.0}, {"impact_energy_per_rolling_mean", "1", 1.0}, {"n_a", "grains", 1.0}}) {
+    EXPECT_EQ(unit_of(cgs, name), unit) << name;
+    EXPECT_NEAR(cgs["rows"][0][name].get<double>(), factor * si["rows"][0][name].get<double>(),
+                1e-12 * factor * std::fabs(si["rows"][0][name].get<double>()))
+        << name;
+  }
+  EXPECT_EQ(unit_of(si, "total_mass"), "kg");
+  EXPECT_NE(outcome_table_csv(t, TableUnits::cgs).find(" units=CGS\n"), std::string::npos);
+  EXPECT_EQ(parse_table_units("cgs"), TableUnits::cgs);
+  EXPECT_THROW(parse_table_units("furlong"), InputError);
 }
 
 TEST(OutcomeTableWriter, CsvStartsWithTheSchemaVersionAndHasOneCellPerColumn) {
