@@ -291,7 +291,7 @@ ContactForces JkrSpringsModel::evaluate_lane(const ContactGeometry& g, const Pai
   l.lost_rolling[k] = breaking ? broke.rolling : formed ? fell.rolling : 0.0;
   l.lost_twisting[k] = breaking ? broke.twisting : formed ? fell.twisting : 0.0;
   l.lost_breaking[k] = breaking ? broke.breaking : 0.0;
-  l.lost_forming[k] = forming & (dt > 0.0) ? -jkr::energy(a, s) : 0.0;
+  l.lost_forming[k] = (forming & (dt > 0.0)) ? -jkr::energy(a, s) : 0.0;
   l.damping_force[k] = formed ? damping : 0.0;
   l.formed[k] = formed ? 1.0 : 0.0;
   l.set_springs(k, springs);

@@ -170,6 +170,18 @@ template <bool Uniform, class Law, class Lanes>
   for (int k = 0; k < count; ++k) evaluate_state_lane<Uniform>(law, u, constants, in, lanes, dt, out, k);
 }
 
+// Loads each of the block's contacts from its slot into a lane (formed as
+// its flag says, or every one where flags is null) and pads the block and
+// the lanes to whole vectors (pad_block); returns the lanes to evaluate.
+template <class State, class Lanes>
+int load_lanes(ContactBlock& in, const State* states, const unsigned char* flags, bool uniform, Lanes& lanes) {
+  for (int k = 0; k < in.count; ++k)
+    lanes.load(k, states[in.slot[k]], flags == nullptr || (flags[in.slot[k]] & kSlotFormed) != 0);
+  const int padded = pad_block(in, uniform);
+  for (int k = in.count; k < padded; ++k) lanes.copy(0, k);
+  return padded;
+}
+
 // A law with per-pair state for the block's contacts: each contact's slot
 // (its flag and state; `flags`, `states` indexed by slot; one writer per
 // slot: the pair's evaluator) loaded into a lane of `lanes` (the law's
@@ -183,9 +195,7 @@ int evaluate_with_state(const Law& law, const UniformPair* uniform, ContactBlock
                         typename Law::PairState* states, double dt, typename Law::template Lanes<kPairBlock>& lanes,
                         BlockForces& out) {
   if (in.count == 0) return 0;
-  for (int k = 0; k < in.count; ++k) lanes.load(k, states[in.slot[k]], (flags[in.slot[k]] & kSlotFormed) != 0);
-  const int padded = pad_block(in, uniform != nullptr);
-  for (int k = in.count; k < padded; ++k) lanes.copy(0, k);
+  const int padded = load_lanes(in, states, flags, uniform != nullptr, lanes);
   if (uniform) evaluate_state_lanes<true>(law, *uniform, in, lanes, padded, dt, out);
   else evaluate_state_lanes<false>(law, UniformPair{}, in, lanes, padded, dt, out);
   int held = 0;
@@ -233,9 +243,7 @@ Dissipation work_lost_with_state(const Law& law, const UniformPair* uniform, Con
                                  const typename Law::PairState* states, double dt,
                                  typename Law::template Lanes<kPairBlock>& lanes) {
   if (in.count == 0) return {};
-  for (int k = 0; k < in.count; ++k) lanes.load(k, states[in.slot[k]], true);
-  const int padded = pad_block(in, uniform != nullptr);
-  for (int k = in.count; k < padded; ++k) lanes.copy(0, k);
+  const int padded = load_lanes(in, states, static_cast<const unsigned char*>(nullptr), uniform != nullptr, lanes);
   BlockLosses out;
   if (uniform) work_lost_lanes<true>(law, *uniform, in, lanes, padded, dt, out);
   else work_lost_lanes<false>(law, UniformPair{}, in, lanes, padded, dt, out);

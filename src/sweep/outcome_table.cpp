@@ -359,17 +359,28 @@ std::vector<double> weighted_distribution(const std::vector<OutcomeRow>& rows, c
   return out;
 }
 
+// The rows whose `count` of runs is not 0, with their weights (mixture
+// renormalises them); the sum of those counts goes to `total`.
+struct RowsWith {
+  std::vector<const OutcomeRow*> rows;
+  std::vector<double> weights;
+};
+RowsWith rows_with(const std::vector<OutcomeRow>& rows, const std::vector<double>& w, std::size_t OutcomeRow::*count,
+                   std::size_t& total) {
+  RowsWith out;
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (rows[i].*count > 0) {
+      out.rows.push_back(&rows[i]);
+      out.weights.push_back(w[i]);
+      total += rows[i].*count;
+    }
+  return out;
+}
+
 // The remnant and transfer statistics of the average over b: the rows with
 // remnant runs, their area weights renormalised.
 void average_remnants(const std::vector<OutcomeRow>& rows, const std::vector<double>& w, OutcomeRow& avg) {
-  std::vector<const OutcomeRow*> with;
-  std::vector<double> wr;
-  for (std::size_t i = 0; i < rows.size(); ++i)
-    if (rows[i].remnant_runs > 0) {
-      with.push_back(&rows[i]);
-      wr.push_back(w[i]);
-      avg.remnant_runs += rows[i].remnant_runs;
-    }
+  const auto [with, wr] = rows_with(rows, w, &OutcomeRow::remnant_runs, avg.remnant_runs);
   avg.remnant_filling_factor = mixture_of(with, wr, [](const OutcomeRow& r) { return r.remnant_filling_factor; });
   avg.remnant_radius = mixture_of(with, wr, [](const OutcomeRow& r) { return r.remnant_radius; });
   avg.remnant_radius_of_gyration =
@@ -380,14 +391,7 @@ void average_remnants(const std::vector<OutcomeRow>& rows, const std::vector<dou
 
 // The same for the second-largest fragment.
 void average_seconds(const std::vector<OutcomeRow>& rows, const std::vector<double>& w, OutcomeRow& avg) {
-  std::vector<const OutcomeRow*> with;
-  std::vector<double> ws;
-  for (std::size_t i = 0; i < rows.size(); ++i)
-    if (rows[i].second_runs > 0) {
-      with.push_back(&rows[i]);
-      ws.push_back(w[i]);
-      avg.second_runs += rows[i].second_runs;
-    }
+  const auto [with, ws] = rows_with(rows, w, &OutcomeRow::second_runs, avg.second_runs);
   avg.second_filling_factor = mixture_of(with, ws, [](const OutcomeRow& r) { return r.second_filling_factor; });
   avg.second_radius = mixture_of(with, ws, [](const OutcomeRow& r) { return r.second_radius; });
 }

@@ -223,12 +223,16 @@ def test_grow_interrupt():
     Python's own SIGINT handler back afterwards."""
     code = ("import signal, dustsim\n"
             "before = signal.getsignal(signal.SIGINT)\n"
+            "print('growing', flush=True)\n"
             "try:\n"
             "    dustsim.grow(n=3000000)\n"
             "except KeyboardInterrupt as e:\n"
             "    print('interrupted:', e, signal.getsignal(signal.SIGINT) is before, flush=True)\n")
     child = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    time.sleep(2.0)
+    # Once the import is done (on a loaded machine it can take seconds, and a
+    # signal then interrupts the import instead), a second into the growth.
+    child.stdout.readline()
+    time.sleep(1.0)
     child.send_signal(signal.SIGINT)
     sent = time.monotonic()
     out, err = child.communicate(timeout=60)

@@ -220,28 +220,27 @@ def expected_average(rows_by_b):
     for name in ["impact_energy", "impact_energy_per_rolling"]:
         avg[name + "_mean"], avg[name + "_std"] = mixture(
             [r[name + "_mean"] for r in rows], [r[name + "_std"] for r in rows], runs_w)
-    with_seconds = [(wi, r) for wi, r in zip(w, rows) if r["second_runs"] > 0]
-    for name in ["second_filling_factor", "second_radius"]:
-        if not with_seconds:
-            avg[name + "_mean"] = avg[name + "_std"] = None
-            continue
-        total = sum(wi for wi, _ in with_seconds)
-        avg[name + "_mean"], avg[name + "_std"] = mixture(
-            [r[name + "_mean"] for _, r in with_seconds], [r[name + "_std"] for _, r in with_seconds],
-            [wi / total for wi, _ in with_seconds])
     for name in ["m1_fraction", "m2_fraction", "largest_over_larger", "growth_efficiency"]:
         avg[name + "_mean"], avg[name + "_std"] = mixture(
             [r[name + "_mean"] for r in rows], [r[name + "_std"] for r in rows], w)
-    with_remnants = [(wi, r) for wi, r in zip(w, rows) if r["remnant_runs"] > 0]
-    for name in ["remnant_filling_factor", "transfer_mass", "transfer_fraction"]:
-        if not with_remnants:
+    mixture_over_rows_with(avg, w, rows, "remnant_runs", ["remnant_filling_factor", "transfer_mass",
+                                                          "transfer_fraction"])
+    mixture_over_rows_with(avg, w, rows, "second_runs", ["second_filling_factor", "second_radius"])
+    return avg
+
+
+def mixture_over_rows_with(avg, w, rows, count, names):
+    """The mixture of `names` over the rows whose `count` is not 0, their
+    weights renormalised; None where no row has any."""
+    with_runs = [(wi, r) for wi, r in zip(w, rows) if r[count] > 0]
+    for name in names:
+        if not with_runs:
             avg[name + "_mean"] = avg[name + "_std"] = None
             continue
-        total = sum(wi for wi, _ in with_remnants)
+        total = sum(wi for wi, _ in with_runs)
         avg[name + "_mean"], avg[name + "_std"] = mixture(
-            [r[name + "_mean"] for _, r in with_remnants], [r[name + "_std"] for _, r in with_remnants],
-            [wi / total for wi, _ in with_remnants])
-    return avg
+            [r[name + "_mean"] for _, r in with_runs], [r[name + "_std"] for _, r in with_runs],
+            [wi / total for wi, _ in with_runs])
 
 
 def read_csv(path):

@@ -52,23 +52,18 @@ json results_json(const SyntheticRun& s) {
   const std::size_t grains = std::accumulate(sizes.begin(), sizes.end(), std::size_t{0});
   const std::size_t n1 = sizes.size() > 0 ? sizes[0] : 0, n2 = sizes.size() > 1 ? sizes[1] : 0;
   const double x = (static_cast<double>(n1) - static_cast<double>(n2)) / static_cast<double>(grains);
+  const auto entry = [](std::size_t size, const Large& f) {
+    return json{{"size", size},
+                {"grains_from", f.grains_from},
+                {"velocity", {0.0, 0.0, 0.0}},
+                {"granular_temperature", 0.0},
+                {"filling_factor", f.filling_factor},
+                {"radius", f.radius},
+                {"radius_of_gyration", f.radius_of_gyration}};
+  };
   json large = json::array();
-  if (s.large)
-    large.push_back({{"size", n1},
-                     {"grains_from", s.large->grains_from},
-                     {"velocity", {0.0, 0.0, 0.0}},
-                     {"granular_temperature", 0.0},
-                     {"filling_factor", s.large->filling_factor},
-                     {"radius", s.large->radius},
-                     {"radius_of_gyration", s.large->radius_of_gyration}});
-  if (s.large && s.second)
-    large.push_back({{"size", n2},
-                     {"grains_from", s.second->grains_from},
-                     {"velocity", {0.0, 0.0, 0.0}},
-                     {"granular_temperature", 0.0},
-                     {"filling_factor", s.second->filling_factor},
-                     {"radius", s.second->radius},
-                     {"radius_of_gyration", s.second->radius_of_gyration}});
+  if (s.large) large.push_back(entry(n1, *s.large));
+  if (s.large && s.second) large.push_back(entry(n2, *s.second));
   return {{"grains", grains},
           {"n1", n1},
           {"n2", n2},
