@@ -19,7 +19,6 @@ JkrSpringsModel::JkrSpringsModel(const Material& m, const ModelSettings& s)
       poisson_ratio_(m.poisson_ratio),
       surface_energy_(m.surface_energy),
       rolling_critical_(m.rolling_yield_distance),
-      springs_on_(s.friction),
       springs_(s.friction ? 1.0 : 0.0),
       damping_{normal_hertz::stiffness(m), s.damping ? m.damping_time : 0.0,
                -std::numeric_limits<double>::infinity()},
@@ -79,7 +78,7 @@ Dissipation JkrSpringsModel::work_lost(const ContactGeometry& g, const JkrSpring
 }
 
 dominik_tielens::SpringEnergies JkrSpringsModel::spring_energies(const ContactGeometry& g, const JkrSpringsContact& c) const {
-  if (!springs_on_) return {};
+  if (!springs_on()) return {};
   return dominik_tielens::energies(c.springs, springs(scales(g.reduced_radius), g.reduced_radius), g.normal, g.radius_i,
                               g.radius_j, g.reduced_radius);
 }

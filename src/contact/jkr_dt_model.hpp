@@ -230,8 +230,10 @@ class JkrSpringsModel {
   double poisson_ratio_;       // nu [-]
   double surface_energy_;      // gamma [J/m^2]
   double rolling_critical_;    // xi_crit [m]
-  bool springs_on_;            // model.friction
-  double springs_;             // 1.0 with model.friction, 0.0 without (what the lanes compare: a bool kept from vectorizing)
+  // model.friction as 1.0 or 0.0: the lanes compare it (a bool member kept
+  // their loop from vectorizing).
+  double springs_;
+  bool springs_on() const { return springs_ != 0.0; }
   normal_hertz::Params damping_;  // 4/3 E* and A (damping only)
   double time_step_;
   // Like grains of the material: R_red as PairRadii gives it, and its scales
@@ -268,7 +270,7 @@ ContactForces JkrSpringsModel::evaluate_lane(const ContactGeometry& g, const Pai
   // What the springs hold as the contact breaks (before any yield), and after
   // their yield. Computed whether model.friction is on or not, and kept only
   // where it is (a branch here would keep the loop from vectorizing).
-  const bool on = springs_ != 0.0;
+  const bool on = springs_on();
   const dtl::SpringEnergies pulled = dtl::energies(springs, sp, g.normal, g.radius_i, g.radius_j, g.reduced_radius);
   dtl::State yielded = springs;
   dtl::yield(yielded, sp, g.normal, g.radius_i, g.radius_j, g.reduced_radius);
@@ -314,7 +316,7 @@ Dissipation JkrSpringsModel::work_lost_lane(const ContactGeometry& g, const Pair
   const dtl::Loads sliding = dtl::sliding_loads(springs, c.springs, d, g.distance, g.radius_i, g.radius_j);
   const dtl::Loads rolling = dtl::rolling_loads(springs, c.springs, d, g.reduced_radius);
   const dtl::Loads twisting = dtl::twisting_loads(c.springs, d, g.normal);
-  const bool on = springs_ != 0.0;
+  const bool on = springs_on();
   lost.sliding = on ? -sliding.power(g.relative_velocity, g.spin_i, g.spin_j) * dt : 0.0;
   lost.rolling = on ? -rolling.power(g.relative_velocity, g.spin_i, g.spin_j) * dt : 0.0;
   lost.twisting = on ? -twisting.power(g.relative_velocity, g.spin_i, g.spin_j) * dt : 0.0;

@@ -97,17 +97,6 @@ void copy_lane(ContactBlock& in, int from, int to) {
     for (double* a : {in.ri, in.rj, in.mass, in.inertia}) a[to] = a[from];
 }
 
-// Lane k's pair constants: those of like grains, or the block's.
-template <bool Uniform>
-inline PairRadii lane_radii(const UniformPair& u, const ContactBlock& in, int k) {
-  return Uniform ? u.radii : PairRadii::of(in.ri[k], in.rj[k]);
-}
-
-template <bool Uniform>
-inline PairInertia lane_inertia(const UniformPair& u, const ContactBlock& in, int k) {
-  return Uniform ? u.inertia : PairInertia{in.mass[k], in.inertia[k]};
-}
-
 // The law for lane k of the block. Its own function, so that its aggregates
 // (geometry, forces) are ordinary locals that the compiler splits into scalars
 // once inlined; declared inside the simd loop they would become per-lane arrays.

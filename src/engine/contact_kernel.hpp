@@ -114,12 +114,15 @@ inline ContactGeometry block_geometry(const ContactBlock& in, const ContactBlock
                                {motion.wjx[k], motion.wjy[k], motion.wjz[k]});
 }
 
-inline PairRadii block_radii(const UniformPair* u, const ContactBlock& in, int k) {
-  return u ? u->radii : PairRadii::of(in.ri[k], in.rj[k]);
+// Lane k's pair constants: those of like grains, or the block's.
+template <bool Uniform>
+inline PairRadii lane_radii(const UniformPair& u, const ContactBlock& in, int k) {
+  return Uniform ? u.radii : PairRadii::of(in.ri[k], in.rj[k]);
 }
 
-inline PairInertia block_inertia(const UniformPair* u, const ContactBlock& in, int k) {
-  return u ? u->inertia : PairInertia{in.mass[k], in.inertia[k]};
+template <bool Uniform>
+inline PairInertia lane_inertia(const UniformPair& u, const ContactBlock& in, int k) {
+  return Uniform ? u.inertia : PairInertia{in.mass[k], in.inertia[k]};
 }
 
 // Lane k's results.
@@ -147,7 +150,7 @@ template <bool Uniform, class Law, class Lanes, class Constants>
 inline void evaluate_state_lane(const Law& law, const UniformPair& u, const Constants& uniform_constants,
                                 const ContactBlock& __restrict in, Lanes& __restrict lanes, double dt,
                                 BlockForces& __restrict out, int k) {
-  const PairRadii radii = Uniform ? u.radii : PairRadii::of(in.ri[k], in.rj[k]);
+  const PairRadii radii = lane_radii<Uniform>(u, in, k);
   const ContactGeometry g = block_geometry(in, in, radii, k);
   if constexpr (Uniform) {
     store_lane(out, k, law.evaluate_lane(g, uniform_constants, dt, lanes, k));
@@ -212,7 +215,7 @@ template <bool Uniform, class Law, class Lanes, class Constants>
 inline void work_lost_lane(const Law& law, const UniformPair& u, const Constants& uniform_constants,
                            const ContactBlock& __restrict in, const Lanes& __restrict lanes, double dt,
                            BlockLosses& __restrict out, int k) {
-  const PairRadii radii = Uniform ? u.radii : PairRadii::of(in.ri[k], in.rj[k]);
+  const PairRadii radii = lane_radii<Uniform>(u, in, k);
   const ContactGeometry g = block_geometry(in, in, radii, k);
   Dissipation lost;
   if constexpr (Uniform) lost = law.work_lost_lane(g, uniform_constants, dt, lanes, k);
