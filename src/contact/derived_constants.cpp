@@ -32,7 +32,7 @@ DerivedConstants derive(const Material& mat) {
   DerivedConstants d{};
   const double r = mat.grain_radius;
   d.grain_mass = sphere_mass(r, mat.density);
-  d.moment_of_inertia = 0.4 * d.grain_mass * r * r;
+  d.moment_of_inertia = sphere_moment_of_inertia(d.grain_mass, r);
   d.reduced_radius = r / 2.0;
   d.reduced_modulus = mat.reduced_modulus();
   d.shear_modulus = mat.shear_modulus();

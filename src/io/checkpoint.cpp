@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "core/error.hpp"
+#include "core/sphere.hpp"
 #include "io/atomic_file.hpp"
 
 namespace dustsim {
@@ -134,7 +135,7 @@ Checkpoint parse_checkpoint(const std::string& bytes, const std::string& path) {
     // The same expressions as Particles::add, so masses are bit-identical.
     p.mass[i] = 4.0 / 3.0 * std::numbers::pi * rad * rad * rad * density;
     p.inv_mass[i] = 1.0 / p.mass[i];
-    p.inv_inertia[i] = 1.0 / (0.4 * p.mass[i] * rad * rad);
+    p.inv_inertia[i] = 1.0 / sphere_moment_of_inertia(p.mass[i], rad);
   }
   return c;
 }

@@ -16,7 +16,7 @@ std::size_t Particles::add(const Vec3& pos, const Vec3& vel, double grain_radius
   radius.push_back(grain_radius);
   mass.push_back(m);
   inv_mass.push_back(1.0 / m);
-  inv_inertia.push_back(1.0 / (0.4 * m * grain_radius * grain_radius));
+  inv_inertia.push_back(1.0 / sphere_moment_of_inertia(m, grain_radius));
   id.push_back(static_cast<std::uint32_t>(index));
   origin.push_back(origin_cluster);
   return index;
