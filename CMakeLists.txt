@@ -96,6 +96,21 @@ endif()
 add_subdirectory(src)
 add_subdirectory(app)
 add_subdirectory(bench)
+
+# dustsim-lammps, the reference law inside LAMMPS (docs/lammps.md), where the
+# system's LAMMPS library and headers are (Debian: liblammps-dev, which
+# scripts/setup.sh installs).
+option(DUSTSIM_LAMMPS "Build dustsim-lammps, the reference law as a LAMMPS pair style (needs liblammps-dev)" ON)
+if(DUSTSIM_LAMMPS AND NOT DUSTSIM_SANITIZE AND NOT DUSTSIM_FUZZ)
+  find_package(LAMMPS CONFIG QUIET)
+  if(LAMMPS_FOUND)
+    set(DUSTSIM_BUILD_LAMMPS ON)
+    add_subdirectory(lammps)
+  else()
+    message(WARNING "dustsim-lammps is not built: LAMMPS's library and headers were not found "
+                    "(apt-get install liblammps-dev, or scripts/setup.sh)")
+  endif()
+endif()
 if(DUSTSIM_BUILD_PYTHON)
   add_subdirectory(python)
 endif()

@@ -19,6 +19,7 @@ packages=(
   python3-dev pybind11-dev python3-pandas        # the Python module (python/)
   python3-ase                                    # reading dustsim's XYZ and dumps with ASE (tested)
   openmpi-bin                                    # mpirun for distributed sweeps (tested)
+  liblammps-dev libopenmpi-dev                   # dustsim-lammps, the reference law inside LAMMPS (lammps/)
   time                                           # /usr/bin/time: peak memory in the benchmarks (bench/)
 )
 

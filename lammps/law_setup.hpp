@@ -1,0 +1,45 @@
+#pragma once
+// What the LAMMPS pair style dustsim/ringl2012 (pair_dustsim_ringl2012.h) takes
+// from dustsim, free of LAMMPS: the reference law's material and model settings
+// from the words of its pair_style and pair_coeff commands (docs/lammps.md),
+// validated as dustsim validates them (InputError naming the key, the value
+// and what is allowed).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/material.hpp"
+
+namespace dustsim::lammps {
+
+// pair_style dustsim/ringl2012 [adhesion yes|no] [damping yes|no]
+//   [friction yes|no] [clip yes|no] [speed V]
+// Each switch given replaces the configuration's model.<key> (clip:
+// model.clip_repulsion); speed [m/s] is the relative speed the time step is
+// checked at (absent: the largest in the state at the run's start).
+struct StyleOptions {
+  std::optional<bool> adhesion, damping, friction, clip;
+  std::optional<double> speed;
+};
+StyleOptions parse_style_options(const std::vector<std::string>& words);
+
+// pair_coeff * * SOURCE [key=value ...]
+// SOURCE: a material preset (silica, silica-printed, ice) or a dustsim
+// configuration file (*.toml, e.g. the config.toml that `dustsim
+// export-lammps` writes); each key=value then overrides a material.* or
+// model.* key, in the syntax of `dustsim --set`. Keys of other tables are
+// refused: LAMMPS's own commands set the box, the state and the run.
+struct LawSettings {
+  Material material;
+  ModelSettings model;
+};
+LawSettings parse_coeff(const std::string& source, const std::vector<std::string>& overrides,
+                        const StyleOptions& style);
+
+// The model for LAMMPS's time step dt [s]: the integrator's, which the
+// friction regularisation eta = c m / dt is derived for (docs/model.md,
+// "Terms"). Throws InputError (model.time_step) for a dt above a twentieth of
+// the Hertz contact time at `speed` [m/s] (io/config.hpp, check_time_step).
+ModelSettings model_for_time_step(const LawSettings& law, double dt, double speed);
+
+}  // namespace dustsim::lammps
