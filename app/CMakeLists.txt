@@ -11,6 +11,7 @@ add_executable(dustsim
   cmd_sweep.cpp
   cmd_table.cpp
   cmd_keys.cpp
+  cmd_export_lammps.cpp
   progress.cpp
 )
 # Large allocations on huge pages (speed only). Sanitizer runtimes bring their

@@ -38,5 +38,6 @@ void register_sweep(CLI::App& app);
 void register_report(CLI::App& app);
 void register_table(CLI::App& app);
 void register_keys(CLI::App& app);
+void register_export_lammps(CLI::App& app);
 
 }  // namespace dustsim::cli

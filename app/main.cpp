@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   dustsim::cli::register_sweep(app);
   dustsim::cli::register_report(app);
   dustsim::cli::register_table(app);
+  dustsim::cli::register_export_lammps(app);
   dustsim::cli::register_keys(app);
   try {
     app.parse(argc, argv);

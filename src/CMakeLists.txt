@@ -22,7 +22,7 @@ set(analysis_SOURCES
   analysis/outcome.cpp analysis/aggregate_shape.cpp)
 set(io_SOURCES
   io/strict_table.cpp io/config.cpp io/config_keys.cpp io/json_report.cpp io/atomic_file.cpp io/grain_file.cpp io/lammps_dump.cpp
-  io/checkpoint.cpp io/snapshot_writers.cpp io/pictures.cpp)
+  io/checkpoint.cpp io/snapshot_writers.cpp io/pictures.cpp io/lammps_input.cpp)
 set(generate_SOURCES
   generate/cluster_growth.cpp generate/grown_particles.cpp generate/collision_setup.cpp generate/ballistic.cpp generate/particle_cluster.cpp
   generate/cluster_cluster.cpp generate/compaction.cpp generate/aggregate.cpp generate/grain_radii.cpp)

@@ -82,11 +82,6 @@ SettleSettings settle_settings(const Config& config) {
   return s;
 }
 
-// The steps collision.duration holds: duration / dt, rounded.
-std::uint64_t run_steps(const Config& config) {
-  return static_cast<std::uint64_t>(std::llround(config.collision.duration / config.model.time_step));
-}
-
 RunSchedule make_schedule(const Config& config, double initial_energy) {
   RunSchedule schedule;
   schedule.total_steps = run_steps(config);
@@ -253,6 +248,11 @@ void add_settle_results(nlohmann::json& result, const SettleSettings& settle, co
 }
 
 }  // namespace
+
+// The steps collision.duration holds: duration / dt, rounded.
+std::uint64_t run_steps(const Config& config) {
+  return static_cast<std::uint64_t>(std::llround(config.collision.duration / config.model.time_step));
+}
 
 nlohmann::json analyze_state(const Particles& particles, const Box& box, const ContactList& contacts,
                              std::uint64_t step, double time, const std::string& out_dir, const OutputSpec& output,

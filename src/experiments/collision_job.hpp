@@ -13,6 +13,7 @@
 //   config.toml             the resolved configuration (what --resume reads)
 //   checkpoint.bin          the last checkpoint (every output.checkpoint_every
 //                           steps or checkpoint_minutes, and on SIGINT/SIGTERM)
+#include <cstdint>
 #include <functional>
 #include <string>
 
@@ -48,6 +49,9 @@ struct JobOptions {
 // called), SimulationError when a health check fails (the last good checkpoint
 // is kept).
 nlohmann::json run_collision_job(const Config& config, const JobOptions& options);
+
+// The steps collision.duration holds: duration / dt, rounded.
+std::uint64_t run_steps(const Config& config);
 
 // The configuration a run folder was started with (its config.toml), with
 // `overrides` (key=value, as --set) laid over it: only keys that do not
