@@ -83,6 +83,18 @@ if(DEBIAN_PYTHON)
            ${CMAKE_CURRENT_BINARY_DIR}/table-work ${PROJECT_SOURCE_DIR} ${DEBIAN_PYTHON})
 endif()
 
+# The pair style dustsim/ringl2012 inside LAMMPS against dustsim's engine
+# (docs/lammps.md): the same collision at 1 and 2 MPI ranks, two grains, bad
+# input. Skipped, saying so, where dustsim-lammps is not built.
+if(DUSTSIM_BUILD_LAMMPS AND DEBIAN_PYTHON)
+  add_test(NAME lammps COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/lammps/lammps_test.py
+           $<TARGET_FILE:dustsim> $<TARGET_FILE:dustsim-lammps> ${CMAKE_CURRENT_BINARY_DIR}/lammps-work)
+else()
+  add_test(NAME lammps COMMAND sh -c "echo 'skipped: dustsim-lammps is not built (it needs liblammps-dev, which \
+scripts/setup.sh installs, and Debian python3)'; exit 77")
+  set_tests_properties(lammps PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+
 # Robustness: a table of bad inputs; checkpoint, kill and resume.
 add_test(NAME bad_inputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_inputs.sh $<TARGET_FILE:dustsim>
          ${CMAKE_CURRENT_BINARY_DIR}/bad-inputs-work)

@@ -137,6 +137,13 @@ check 2 'config file = missing.toml: does not exist' 'collide' '--config' 'missi
 check 2 'config file a-folder = a folder' 'sweep' 'a-folder' '--out' 's4'
 check 2 'config file empty.toml = an empty file' 'sweep' 'empty.toml' '--out' 's5'
 check 2 'grain file a-folder = a folder' 'analyze' 'a-folder'
+# export-lammps: what it cannot export, a folder that is not a run, files it would replace.
+check 2 'model.contact = "jkr-dt": dustsim export-lammps (the pair style dustsim/ringl2012) runs the "ringl2012" law only' 'export-lammps' '--set' 'model.contact=jkr-dt' '--set' 'n=50' '--out' 'lmp-jkr'
+check 2 '--run = a-folder: is not a run folder of `dustsim collide`: it has no config.toml' 'export-lammps' '--run' 'a-folder' '--out' 'lmp-none'
+mkdir -p lmp-taken && echo keep > lmp-taken/in.collision
+check 2 '--out = lmp-taken: already holds in.collision; choose another folder, or --overwrite' 'export-lammps' '--set' 'n=50' '--out' 'lmp-taken'
+[ "$(cat lmp-taken/in.collision)" = keep ] || { echo "FAIL: export-lammps replaced lmp-taken/in.collision"; failures=$((failures + 1)); }
+check 2 '--dump-every = -3: must be >= 0' 'export-lammps' '--set' 'n=50' '--out' 'lmp-dump' '--dump-every' '-3'
 # No verdict without a collision: a run of zero steps is refused before anything is written.
 check 2 'collision.duration = 1e-12: is less than half a time step' 'collide' '--set' 't_end=1e-12' '--set' 'run.stop_when_settled=false' '--out' 'zero'
 [ -z "$(ls -A zero 2>/dev/null)" ] || { echo "FAIL: a refused zero-step run wrote $(ls zero)"; failures=$((failures + 1)); }
