@@ -260,7 +260,23 @@ def page(sizes, big, root, out, has_fig9):
              "size, docs/performance.md): about 10.5 + 28 hours of the two-core machine, inside the 40",
              "hours the study may take. Should the first 250,000-grain run show more, 15 m/s is",
              "dropped first, then 3 m/s; 57,000 stays whole. Measured (one thread a run, two runs at once):", "",
-             cost_table(sizes) if sizes else "No run yet.\n", ""]
+             cost_table(sizes) if sizes else "No run yet.\n", "",
+             "Profiled before the runs (2026-12-25, commit 6575796; perf cpu-clock samples and cachegrind",
+             "with a 32 MB last-level cache, the state of the 4.93 m/s run just before contact against the",
+             "2 x 7200 state of the settle check, one thread): the step's shares are the same at both sizes",
+             "(the gather of touching pairs 34 % and 43 %, the law's lanes 15 % and 19 %, the scatter 10 %",
+             "and 18 %, the integration 6 % and 8 %), and a grain-step costs 1.18 times as much at",
+             "500,000 grains (5.13e7 against 6.04e7 grain-steps/s, queue paused). The difference is the",
+             "gather's partner loads: about as many first-level misses a grain-step at both sizes (2.3",
+             "against 1.9), but at 500,000 grains 1.4 a grain-step go to memory, none at 14,400; the",
+             "gather already prefetches each partner 32 pairs ahead. Nothing else costs more than 5 % at",
+             "that size: a settle check (the fragment census) costs about 9 steps, a thermo row 3, a",
+             "checkpoint of 500,000 grains 35 and a neighbour-list build about 8, against intervals of",
+             "20,000 steps (settle checks, thermo rows) and 10 minutes (checkpoints); growing the two",
+             "clusters takes 24 s. From the central runs' whole-run rate (3.11e7 a run, two at once) and",
+             "that factor, a 250,000-grain run to 1e-4 s takes about 1e12 / 2.6e7 s = 11 hours, the four",
+             "about 21 hours of the machine, and the 57,000-grain runs about 9: some 30 hours, inside the",
+             "budget.", ""]
     text += ["## Pictures", ""]
     if fig3:
         text += [f"Fig. 3: 2 x {fig3[0]['n']} grains at 1 m/s, the end, coloured by original cluster:",
