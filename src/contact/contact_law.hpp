@@ -16,10 +16,8 @@
 //   - `holding_range(R_red)`: how far beyond touching (negative overlap) a
 //     contact may hold [m] (0: only overlapping pairs interact); the engine
 //     requires a skin beyond it for the pairs' largest R_red;
-//   - `kAlwaysBooksLosses`: whether its bookkeeping of losses by mechanism is
-//     part of its evaluation (otherwise output.energy_by_mechanism decides);
-//   - `bind_time_step(dt)`: the integrator's time step, handed to the law
-//     once before it evaluates (a law that derives rates from dt does so there);
+//   - `time_step()`: the time step dt its rates are derived for
+//     (model.time_step), which the engine integrates with;
 //   - a law with state also: `Lanes<B>`, its state for a block of B contacts
 //     as a structure of arrays (load, store, copy a lane), `pair_constants(R_red)`,
 //     and `evaluate_lane` / `work_lost_lane` on lane k without branches, so

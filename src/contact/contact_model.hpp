@@ -35,11 +35,9 @@ class ContactModel {
   ContactModel(const Material& material, const ModelSettings& settings);
 
   // What the engine asks of a law (contact/contact_law.hpp): no state per
-  // pair, contacts only while the grains overlap, losses booked only when
-  // output.energy_by_mechanism asks.
+  // pair, contacts only while the grains overlap.
   static constexpr const char* kName = kRingl2012Law;
   using PairState = NoPairState;
-  static constexpr bool kAlwaysBooksLosses = false;
   double holding_range(double) const { return 0.0; }
 
   // Branch-free, so that the kernel's vector lanes can run it.

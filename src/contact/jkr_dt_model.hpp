@@ -72,13 +72,15 @@ struct JkrSpringsLanes {
     stored_twisting[k] = e.twisting;
     damping_force[k] = is_formed ? c.damping_force : 0.0;
   }
-  // Lane k back into contact c (its springs only while formed); whether it is formed.
-  bool store(int k, JkrSpringsContact& c) const {
+  // Lane k back into contact c (its springs only while formed; their stored
+  // energies, the damping force and the losses only for a step that books
+  // them, `with_losses`: nothing but the booking reads them); whether it is
+  // formed.
+  bool store(int k, JkrSpringsContact& c, bool with_losses = true) const {
     const bool is_formed = formed[k] != 0.0;
-    if (is_formed) {
-      c.springs = springs(k);
-      c.stored = stored(k);
-    }
+    if (is_formed) c.springs = springs(k);
+    if (!with_losses) return is_formed;
+    if (is_formed) c.stored = stored(k);
     c.damping_force = damping_force[k];
     c.lost = {};
     c.lost.sliding = lost_sliding[k];
@@ -128,7 +130,6 @@ class JkrSpringsModel {
   using PairState = JkrSpringsContact;
   template <int B>
   using Lanes = JkrSpringsLanes<B>;
-  static constexpr bool kAlwaysBooksLosses = true;
   // A formed contact holds to delta = -delta_c [m].
   double holding_range(double reduced_radius) const { return scales(reduced_radius).critical_separation; }
 

@@ -189,23 +189,26 @@ int load_lanes(ContactBlock& in, const State* states, const unsigned char* flags
 // (its flag and state; `flags`, `states` indexed by slot; one writer per
 // slot: the pair's evaluator) loaded into a lane of `lanes` (the law's
 // structure of arrays), every lane evaluated without branches
-// (Law::evaluate_lane, vectorized), the lanes stored back; sets
-// kSlotLossPending in each slot's flag (the step's booking clears it).
+// (Law::evaluate_lane, vectorized), the lanes stored back. With
+// `books_losses` the slots also keep what the step's booking reads (the
+// evaluation's losses and damping force) and get kSlotLossPending in their
+// flags (the booking clears it); without, the motion is the same, bit for bit.
 // Returns the contacts still formed after the evaluation. `dt`: the time
 // since the last evaluation. Pads `in` (pad_block).
 template <class Law>
 int evaluate_with_state(const Law& law, const UniformPair* uniform, ContactBlock& in, unsigned char* flags,
                         typename Law::PairState* states, double dt, typename Law::template Lanes<kPairBlock>& lanes,
-                        BlockForces& out) {
+                        BlockForces& out, bool books_losses = true) {
   if (in.count == 0) return 0;
   const int padded = load_lanes(in, states, flags, uniform != nullptr, lanes);
   if (uniform) evaluate_state_lanes<true>(law, *uniform, in, lanes, padded, dt, out);
   else evaluate_state_lanes<false>(law, UniformPair{}, in, lanes, padded, dt, out);
   int held = 0;
+  const unsigned char pending = books_losses ? kSlotLossPending : 0;
   for (int k = 0; k < in.count; ++k) {
     const std::uint32_t s = in.slot[k];
-    const bool formed = lanes.store(k, states[s]);
-    flags[s] = static_cast<unsigned char>((formed ? kSlotFormed : 0) | kSlotLossPending);
+    const bool formed = lanes.store(k, states[s], books_losses);
+    flags[s] = static_cast<unsigned char>((formed ? kSlotFormed : 0) | pending);
     held += formed ? 1 : 0;
   }
   return held;

@@ -46,7 +46,8 @@ std::size_t each_contact(const GrainArrays& grains, const UniformPair* uniform, 
     if constexpr (keeps_pair_state<Law>) {
       next = gather_contacts(grains, uniform, i, j, next, end, slots, in);
       contacts += static_cast<std::size_t>(evaluate_with_state(law.law, uniform, in, law.history.flags(),
-                                                               law.history.states(), law.dt, lanes, b));
+                                                               law.history.states(), law.dt, lanes, b,
+                                                               law.books_losses));
     } else {
       next = gather_contacts(grains, uniform, i, j, next, end, in);
       evaluate_contacts(law.law, uniform, in, b);
@@ -295,7 +296,7 @@ void PartForces::evaluate_periodic_ahead(int t, const Particles& p, const LawSte
         in.slot[in.count - 1] = s;
         in.pair[in.count - 1] = static_cast<std::uint32_t>(r);
       }
-      evaluate_with_state(law.law, uniform, in, flags, law.history.states(), law.dt, lanes, b);
+      evaluate_with_state(law.law, uniform, in, flags, law.history.states(), law.dt, lanes, b, law.books_losses);
       for (int m = 0; m < in.count; ++m) {
         periodic_result_[in.pair[m]] = {Vec3{b.fx[m], b.fy[m], b.fz[m]}, Vec3{b.tix[m], b.tiy[m], b.tiz[m]},
                                         Vec3{b.tjx[m], b.tjy[m], b.tjz[m]}};

@@ -28,13 +28,16 @@
 namespace dustsim {
 
 // What an evaluation hands the pair path besides the grains: the law, its
-// pairs' store (empty for a law without state), and the time since the last
-// evaluation (the time step; 0 at a set-up's evaluation) [s].
+// pairs' store (empty for a law without state), the time since the last
+// evaluation (the time step; 0 at a set-up's evaluation) [s], and whether the
+// step books its losses by mechanism (a law with state then keeps what the
+// booking reads in its slots).
 template <class Law>
 struct LawStep {
   const Law& law;
   PairHistory<typename Law::PairState>& history;
   double dt;
+  bool books_losses;
 };
 
 class PartForces {

@@ -40,7 +40,7 @@ void Simulation::start() {
       [&](const auto& run) {
         using Law = std::decay_t<decltype(run.law)>;
         time_step_ = run.law.time_step();
-        books_losses_ = Law::kAlwaysBooksLosses || settings_.energy_by_mechanism;
+        books_losses_ = settings_.energy_by_mechanism;
         double largest = 0.0;
         for (const double r : particles_.radius) largest = std::max(largest, r);
         const double range = run.law.holding_range(0.5 * largest);  // grows with R_red
@@ -148,7 +148,7 @@ void Simulation::carry_history(LawRun<Law>& run) {
       if (g.overlap >= -run.law.holding_range(g.reduced_radius))
         throw std::logic_error("a formed contact left the neighbour list (the skin must exceed the law's "
                                "holding range)");
-      dissipated_ += run.law.break_up(g, e.contact);
+      if (books_losses_) dissipated_ += run.law.break_up(g, e.contact);
     }
   } else {
     run.history.build(forces_.schedule(), particles_);
@@ -157,7 +157,7 @@ void Simulation::carry_history(LawRun<Law>& run) {
 
 template <class Law>
 void Simulation::compute_forces(LawRun<Law>& run) {
-  const LawStep<Law> law{run.law, run.history, 0.0};
+  const LawStep<Law> law{run.law, run.history, 0.0, books_losses_};
   const int parts = forces_.parts();
   if constexpr (dustsim::keeps_pair_state<Law>)
     for (int t = 0; t < parts; ++t) forces_.evaluate_periodic_ahead(t, particles_, law);
@@ -168,6 +168,7 @@ void Simulation::compute_forces(LawRun<Law>& run) {
   if constexpr (dustsim::keeps_pair_state<Law>) {
     // A set-up's evaluation has no second kick to wait for: what it lost (a
     // contact stretched past its range breaks) is booked now.
+    if (!books_losses_) return;
     for (int t = 0; t < parts; ++t) forces_.prepare_full_step(t, particles_, 0.0);
     for (int t = 0; t < parts; ++t) forces_.book_losses(t, particles_, law, dissipated_);
   }
@@ -198,7 +199,7 @@ void Simulation::run(std::uint64_t steps) {
 
 template <class Law>
 void Simulation::run_law(LawRun<Law>& run, std::uint64_t steps) {
-  const LawStep<Law> law{run.law, run.history, time_step_};
+  const LawStep<Law> law{run.law, run.history, time_step_, books_losses_};
   // The part count depends on the grain count only, which a run does not change.
   const int parts = forces_.parts();
   flags_.fit(parts);

@@ -87,10 +87,10 @@ class Simulation {
   int threads() const { return settings_.threads; }
   double time() const { return static_cast<double>(steps_) * time_step(); }
   // Energy taken out of the grains' motion since the start, by mechanism [J]
-  // (docs/model.md, "Energy by mechanism"): booked step by step when the law
-  // books always (jkr-dt) or energy_by_mechanism is set (else zero; the
-  // reference law's: each step's loss rates at x(t + dt) and the full-step
-  // velocities, times dt). Kept by checkpoints (Restart::dissipated).
+  // (docs/model.md, "Energy by mechanism"): booked step by step when
+  // energy_by_mechanism is set, for every law (else zero; the reference
+  // law's: each step's loss rates at x(t + dt) and the full-step velocities,
+  // times dt). Kept by checkpoints (Restart::dissipated).
   const Dissipation& dissipated() const { return dissipated_; }
   bool books_losses() const { return books_losses_; }
   std::uint64_t steps() const { return steps_; }

@@ -14,9 +14,9 @@ struct SimulationSettings {
   // Grain indices then change (at construction, refresh() and rebuilds, never
   // within a step); Particles::id stays with the grain.
   bool sort_grains = true;
-  // Book the reference law's losses by mechanism (Simulation::dissipated;
-  // output.energy_by_mechanism): the motion's bits stay the same, a step
-  // costs 2.4 times as much. The jkr-dt law books them always.
+  // Book the losses by mechanism (Simulation::dissipated;
+  // output.energy_by_mechanism), for either law: the motion's bits stay the
+  // same, a step costs more (the reference law 2.4 times, jkr-dt 1.5 times).
   bool energy_by_mechanism = false;
 };
 

@@ -220,8 +220,8 @@ void add_output_keys(std::vector<ConfigKey>& t) {
                       [](Config& c) -> bool& { return c.output.dumps; }));
   t.push_back(boolean("output.energy_by_mechanism",
                       "energy lost by mechanism (damping, sliding, rolling, twisting; jkr-dt also forming, "
-                      "breaking) in timeseries.csv and results.json; the jkr-dt law books it always, the "
-                      "reference law at 2.4 times the time per step",
+                      "breaking) in timeseries.csv and results.json, at 2.4 times the time per step (the "
+                      "reference law) or 1.5 times (jkr-dt)",
                       [](Config& c) -> bool& { return c.engine.energy_by_mechanism; }));
   t.push_back(integer("output.checkpoint_every", "checkpoint_every", "steps", at_least(0),
                       "steps between checkpoints, 0: off",

@@ -43,6 +43,7 @@ Simulation pair_run(double distance, const Vec3& v0, const Vec3& v1, const Model
   ss.skin = skin_fraction * m.grain_radius;
   ss.threads = threads;
   ss.sort_grains = false;
+  ss.energy_by_mechanism = true;  // the tests read the losses by mechanism
   return Simulation(std::move(p), Box{kBox}, JkrSpringsModel(m, s), ss);
 }
 
@@ -145,6 +146,7 @@ TEST(JkrSpringsPair, EnergyBalanceBooksEveryMechanism) {
   p.add(kCentre + Vec3{kR * 1.001, 0.4 * kR, 0}, {-0.6, 0, 0}, kR, m.density, 1, {3e5, 0, 0});
   SimulationSettings ss;
   ss.skin = 0.1 * kR;
+  ss.energy_by_mechanism = true;
   Simulation sim(std::move(p), Box{kBox}, JkrSpringsModel(m, s), ss);
   const double e0 = sim.energies().total();
   sim.run(200000);  // 1 us
@@ -199,9 +201,10 @@ TEST(JkrSpringsPair, HistorySurvivesNeighbourListRebuilds) {
 // thread, with face pairs between them): contacts form, stretch, yield and break; re-sorted at
 // every rebuild, the run gives the same bits at one and two threads, and its
 // formed contacts are those of the ids (re-sorting changes the indices, not
-// the contacts).
+// the contacts). Booking the losses by mechanism leaves the motion as it is,
+// bit for bit (the law's state included: the contacts and their count).
 TEST(JkrSpringsPair, ManyGrainsGiveTheSameBitsAtOneAndTwoThreads) {
-  const auto run = [&](int threads) {
+  const auto run = [&](int threads, bool book = true) {
     Particles p;
     std::uint64_t state = 12345;
     const auto uniform = [&] {
@@ -217,6 +220,7 @@ TEST(JkrSpringsPair, ManyGrainsGiveTheSameBitsAtOneAndTwoThreads) {
     SimulationSettings ss;
     ss.skin = 0.002 * kR;  // 1.5 nm > delta_c: a rebuild about every 50 steps
     ss.threads = threads;
+    ss.energy_by_mechanism = book;
     Simulation sim(std::move(p), Box{kBox}, JkrSpringsModel(kSilica, jkr_settings()), ss);
     EXPECT_GE(sim.contact_count(), 6000u);  // 3 x 13 x 13 x 12 = 6084 bonds
     sim.run(400);
@@ -239,6 +243,16 @@ TEST(JkrSpringsPair, ManyGrainsGiveTheSameBitsAtOneAndTwoThreads) {
   EXPECT_EQ(a.breaking, b.breaking);
   EXPECT_EQ(a.total(), b.total());
   EXPECT_GT(a.rolling + a.sliding, 0.0);
+  for (const int threads : {1, 2}) {
+    const Simulation plain = run(threads, false);
+    EXPECT_FALSE(plain.books_losses());
+    EXPECT_EQ(plain.dissipated().total(), 0.0);
+    EXPECT_EQ(plain.particles().id, one.particles().id) << threads;
+    EXPECT_EQ(plain.particles().position, one.particles().position) << threads;
+    EXPECT_EQ(plain.particles().velocity, one.particles().velocity) << threads;
+    EXPECT_EQ(plain.particles().spin, one.particles().spin) << threads;
+    EXPECT_EQ(plain.contact_count(), one.contact_count()) << threads;
+  }
 }
 
 // A resting dimer whose grains spin against each other about the line of
@@ -301,6 +315,7 @@ ClusterBalance jkr_cluster_balance(bool damping, double dt) {
   SimulationSettings ss;
   ss.skin = 0.05 * kR;
   ss.threads = 1;
+  ss.energy_by_mechanism = true;
   Simulation sim(std::move(setup.particles), setup.box, JkrSpringsModel(kSilica, law), ss);
   const double e0 = sim.energies().total();
   sim.run(static_cast<std::uint64_t>(std::llround(1e-6 / dt)));
