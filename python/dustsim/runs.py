@@ -149,6 +149,12 @@ _SETUP = {"grains": ("config", "collision", "grains"), "speed": ("config", "coll
           "seed": ("config", "collision", "seed"), "material": ("config", "material", "preset")}
 _OUTCOME = ("outcome", "n1", "n2", "n_s", "x", "filling_factor", "fragment_count", "contacts", "settled",
             "settled_time", "steps_run", "time", "wall_seconds", "cluster_radius")
+# The unit of each numeric column of load_study (DataFrame.attrs["units"]):
+# "1" for a dimensionless number, "R" for a fraction of the clusters' radius.
+_UNITS = {"grains": "grains", "speed": "m/s", "impact_parameter": "R", "filling_factor_initial": "1",
+          "seed": "1", "n1": "grains", "n2": "grains", "n_s": "1", "x": "1", "filling_factor": "1",
+          "fragment_count": "fragments", "contacts": "contacts", "settled_time": "s", "steps_run": "steps",
+          "time": "s", "wall_seconds": "s", "cluster_radius": "m"}
 
 
 def _get(d, path):
@@ -165,7 +171,9 @@ def load_study(study_dir: PathLike) -> Any:
     of R], filling_factor_initial, cluster_kind, boundary, seed, material)
     and the outcome (outcome, n1, n2, n_s, x, filling_factor, fragment_count,
     contacts, settled, settled_time [s], steps_run, time [s], wall_seconds,
-    cluster_radius [m]). A DataFrame with pandas, else a dict of numpy arrays."""
+    cluster_radius [m]). A DataFrame with pandas, its attrs["units"] the unit of
+    each numeric column ("1": dimensionless; "R": a fraction of the clusters'
+    radius), else a dict of numpy arrays."""
     jobs = sorted(pathlib.Path(study_dir, "jobs").glob("*/results.json"))
     if not jobs:
         raise FileNotFoundError(f"{study_dir}: no jobs/*/results.json (run the study with `dustsim sweep` first)")
@@ -178,7 +186,9 @@ def load_study(study_dir: PathLike) -> Any:
         for name in _OUTCOME:
             columns[name].append(r.get(name))
     if _pandas is not None:
-        return _pandas.DataFrame(columns)
+        frame = _pandas.DataFrame(columns)
+        frame.attrs["units"] = dict(_UNITS)
+        return frame
     return {name: np.array(values) for name, values in columns.items()}
 
 

@@ -315,6 +315,11 @@ def test_load_study():
     for job, n1 in zip(list(table["job"]), list(table["n1"])):
         ref = json.loads((study / "jobs" / job / "results.json").read_text())
         check(n1 == ref["n1"], f"load_study: {job}'s N1 is its results.json's")
+    if hasattr(table, "attrs"):
+        units = table.attrs.get("units", {})
+        numeric = [c for c in table.columns if np.issubdtype(table[c].dtype, np.number)]
+        check(units.get("speed") == "m/s" and units.get("cluster_radius") == "m" and
+              all(c in units for c in numeric), f"load_study: attrs['units'] names every numeric column ({units})")
 
 
 TINY_STUDY = """
