@@ -89,15 +89,21 @@ void PairDustsimRingl2012::coeff(int narg, char** arg) {
     error->all(FLERR, kName + ": pair_coeff " + arg[0] + " " + arg[1] +
                           ": must be * * (one law for every atom type: the grains' radii and masses come from "
                           "the atoms)");
-  try {
-    law_ = std::make_unique<dustsim::lammps::LawSettings>(
-        dustsim::lammps::parse_coeff(arg[2], words_of(narg, arg, 3), *style_));
-  } catch (const dustsim::InputError& e) {
-    error->all(FLERR, kName + ": pair_coeff: " + e.what());
-  }
+  coeff_source_ = arg[2];
+  coeff_overrides_ = words_of(narg, arg, 3);
+  parse_law();
   if (!allocated) allocate();
   for (int i = 1; i <= atom->ntypes; ++i)
     for (int j = i; j <= atom->ntypes; ++j) setflag[i][j] = 1;
+}
+
+void PairDustsimRingl2012::parse_law() {
+  try {
+    law_ = std::make_unique<dustsim::lammps::LawSettings>(
+        dustsim::lammps::parse_coeff(coeff_source_, coeff_overrides_, *style_));
+  } catch (const dustsim::InputError& e) {
+    error->all(FLERR, kName + ": pair_coeff: " + e.what());
+  }
 }
 
 void PairDustsimRingl2012::init_style() {
@@ -110,6 +116,7 @@ void PairDustsimRingl2012::init_style() {
     error->all(FLERR, kName + " takes SI units (dustsim's parameters are in m, kg and s): add `units si`, "
                               "not units " + update->unit_style);
   if (!law_) error->all(FLERR, kName + ": no pair_coeff * * SOURCE before the run");
+  parse_law();  // with the pair_style switches in force now
 
   double local_max = 0.0;
   for (int i = 0; i < atom->nlocal; ++i) local_max = std::max(local_max, atom->radius[i]);
@@ -129,7 +136,11 @@ double PairDustsimRingl2012::init_one(int, int) {
   return 2.0 * max_radius_;
 }
 
-void PairDustsimRingl2012::reset_dt() { build_model(checked_speed_); }
+// A new timestep between runs: the law's rates follow it (before the first
+// run, init_style builds the law).
+void PairDustsimRingl2012::reset_dt() {
+  if (model_) build_model(checked_speed_);
+}
 
 void PairDustsimRingl2012::build_model(double speed) {
   checked_speed_ = speed;

@@ -21,7 +21,8 @@ PairStyle(dustsim/ringl2012, PairDustsimRingl2012);
 #define LMP_PAIR_DUSTSIM_RINGL2012_H
 
 #include <memory>
-#include <optional>
+#include <string>
+#include <vector>
 
 #include "pair.h"
 
@@ -55,7 +56,13 @@ class PairDustsimRingl2012 : public Pair {
   void build_model(double speed);
   void allocate();
 
+  // The law from pair_coeff's words (kept: a pair_style given again changes
+  // the switches, and each run's init_style applies them anew).
+  void parse_law();
+
   std::unique_ptr<dustsim::lammps::StyleOptions> style_;
+  std::string coeff_source_;
+  std::vector<std::string> coeff_overrides_;
   std::unique_ptr<dustsim::lammps::LawSettings> law_;
   std::unique_ptr<dustsim::ContactModel> model_;
   double checked_speed_ = 0.0;  // the speed the time step was last checked at [m/s]
