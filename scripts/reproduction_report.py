@@ -54,10 +54,10 @@ import tempfile
 
 sys.dont_write_bytecode = True
 
-# transitions-as-run-b0: the as-run reproduction's own point between its grid
-# velocities at b = 0 (examples/ringl2012/transitions-as-run-b0.toml).
+# transitions-as-run-b0, -b08: the as-run reproduction's own points near its
+# transitions at b = 0 and 0.8 R (examples/ringl2012/transitions-as-run-b0.toml, -b08.toml).
 PERIODIC = ["reproduction-central", "reproduction-peripheral", "reproduction-phase", "reproduction-transitions",
-            "transitions-as-run-b0", "reproduction-baverage"]
+            "transitions-as-run-b0", "transitions-as-run-b08", "reproduction-baverage"]
 OPEN = "reproduction-open"
 FIGURES = ["figure1", "figure7"]  # the picture figures' runs (examples/ringl2012/figure1.toml, figure7.toml)
 SURVIVOR_PURITY = 0.9  # a fragment "is" original cluster c when this share of its grains comes from c

@@ -33,7 +33,7 @@ def main():
     assert [(p["study"], p["finished"], p["jobs"]) for p in s["progress"]] == [
         ("reproduction-central", 4, 4), ("reproduction-peripheral", 4, 4),
         ("reproduction-phase", 4, 4), ("reproduction-transitions", 4, 4), ("transitions-as-run-b0", 0, None),
-        ("reproduction-baverage", 0, None), ("reproduction-open", 2, 2)], s["progress"]
+        ("transitions-as-run-b08", 0, None), ("reproduction-baverage", 0, None), ("reproduction-open", 2, 2)], s["progress"]
     # Phase's b = 0.8 runs at 3 and 40 m/s, seed 1, are peripheral's too: 16 jobs, 14 runs.
     with open(os.path.join(root, "report", "runs.csv")) as f:
         runs = f.read().splitlines()[1:]
