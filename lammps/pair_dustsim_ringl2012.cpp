@@ -51,6 +51,7 @@ void add(double* a, const Vec3& b) {
 PairDustsimRingl2012::PairDustsimRingl2012(LAMMPS* instance)
     : Pair(instance), style_(std::make_unique<dustsim::lammps::StyleOptions>()) {
   single_enable = 0;
+  restartinfo = 0;      // a restart file keeps no coefficients: after read_restart, give pair_style and pair_coeff again
   one_coeff = 0;        // pair_coeff * * only, checked in coeff() with its own message
   finitecutflag = 1;    // the cutoff follows the atoms' radii
   comm_forward = 0;
