@@ -92,10 +92,13 @@ LawSettings parse_coeff(const std::string& source, const std::vector<std::string
   return law;
 }
 
-ModelSettings model_for_time_step(const LawSettings& law, double dt, double speed) {
+ModelSettings model_for_time_step(const LawSettings& law, double dt, double speed, double smallest_radius) {
   ModelSettings model = law.model;
   model.time_step = dt;
-  check_time_step(law.material, model, speed);
+  Material grains = law.material;
+  grains.grain_radius = smallest_radius;
+  grains.grain_radius_spread = 0.0;
+  check_time_step(grains, model, speed);
   return model;
 }
 

@@ -39,7 +39,10 @@ LawSettings parse_coeff(const std::string& source, const std::vector<std::string
 // The model for LAMMPS's time step dt [s]: the integrator's, which the
 // friction regularisation eta = c m / dt is derived for (docs/model.md,
 // "Terms"). Throws InputError (model.time_step) for a dt above a twentieth of
-// the Hertz contact time at `speed` [m/s] (io/config.hpp, check_time_step).
-ModelSettings model_for_time_step(const LawSettings& law, double dt, double speed);
+// the Hertz contact time at `speed` [m/s] of two grains of the atoms'
+// smallest radius [m] and the material's density (io/config.hpp,
+// check_time_step): the law's terms take each pair's radii from the atoms,
+// so only this check reads a grain radius.
+ModelSettings model_for_time_step(const LawSettings& law, double dt, double speed, double smallest_radius);
 
 }  // namespace dustsim::lammps

@@ -119,10 +119,14 @@ void PairDustsimRingl2012::init_style() {
   if (!law_) error->all(FLERR, kName + ": no pair_coeff * * SOURCE before the run");
   parse_law();  // with the pair_style switches in force now
 
-  double local_max = 0.0;
-  for (int i = 0; i < atom->nlocal; ++i) local_max = std::max(local_max, atom->radius[i]);
+  double local_max = 0.0, local_min = INFINITY;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    local_max = std::max(local_max, atom->radius[i]);
+    local_min = std::min(local_min, atom->radius[i]);
+  }
   MPI_Allreduce(&local_max, &max_radius_, 1, MPI_DOUBLE, MPI_MAX, world);
-  if (!(max_radius_ > 0.0)) error->all(FLERR, kName + ": no atom has a radius > 0");
+  MPI_Allreduce(&local_min, &min_radius_, 1, MPI_DOUBLE, MPI_MIN, world);
+  if (!(min_radius_ > 0.0)) error->all(FLERR, kName + ": every atom needs a radius > 0 (a diameter in the data file)");
 
   if (comm->me == 0 && std::fabs(law_->model.time_step - update->dt) > 1e-9 * update->dt)
     error->warning(FLERR, kName + ": LAMMPS's timestep " + dustsim::format_value(update->dt) +
@@ -147,7 +151,7 @@ void PairDustsimRingl2012::build_model(double speed) {
   checked_speed_ = speed;
   try {
     model_ = std::make_unique<dustsim::ContactModel>(
-        law_->material, dustsim::lammps::model_for_time_step(*law_, update->dt, speed));
+        law_->material, dustsim::lammps::model_for_time_step(*law_, update->dt, speed, min_radius_));
   } catch (const dustsim::InputError& e) {
     error->all(FLERR, kName + ": LAMMPS's timestep at a relative speed of " + dustsim::format_value(speed) +
                           " m/s (the style's `speed` keyword, else the largest in the state): " + e.what());

@@ -67,6 +67,7 @@ class PairDustsimRingl2012 : public Pair {
   std::unique_ptr<dustsim::ContactModel> model_;
   double checked_speed_ = 0.0;  // the speed the time step was last checked at [m/s]
   double max_radius_ = 0.0;     // the largest atom radius at init [m]
+  double min_radius_ = 0.0;     // the smallest, for the time-step check [m]
 };
 
 }  // namespace LAMMPS_NS

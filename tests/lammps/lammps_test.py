@@ -184,6 +184,10 @@ bad = {
                  "needs per-atom radius, mass, omega and torque: use atom_style sphere"),
     "jkr-dt": (script.replace("pair_coeff      * * config.toml", "pair_coeff * * silica model.contact=jkr-dt"),
                'model.contact = "jkr-dt": pair dustsim/ringl2012 runs the "ringl2012" law only'),
+    # Grains of 0.1 um: their contacts at 5 m/s last 4.4e-10 s, and dt = 5e-11 s is above a twentieth of
+    # that (the check reads the atoms' smallest radius, not the preset's 0.76 um, for which dt passes).
+    "small-grains": (script.replace("pair_style      dustsim", "set type * diameter 2e-7\npair_style      dustsim"),
+                     "model.time_step = 5e-11: must be <="),
 }
 for name, (text, message) in bad.items():
     with open(os.path.join(lmp, name + ".in"), "w", encoding="ascii") as f:
