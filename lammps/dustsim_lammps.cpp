@@ -9,8 +9,6 @@
 
 #include <cstdio>
 #include <exception>
-#include <string>
-#include <typeinfo>
 
 #include "force.h"
 #include "input.h"
@@ -32,13 +30,13 @@ int main(int argc, char** argv) {
     (*lmp.force->pair_map)["dustsim/ringl2012"] = &make_pair_dustsim_ringl2012;
     lmp.input->file();
   } catch (const std::exception& e) {
-    // liblammps is built with LAMMPS_EXCEPTIONS: an error has been printed
-    // ("ERROR: ...") and thrown. error->all throws on every rank
-    // (LAMMPSException); error->one on one rank only (LAMMPSAbortException),
-    // whose partners wait in a collective: that one aborts them all.
-    if (std::string(typeid(e).name()).find("AbortException") != std::string::npos) MPI_Abort(MPI_COMM_WORLD, 1);
-    MPI_Finalize();
-    return 1;
+    // Debian's liblammps reports its own errors without exceptions
+    // (error->all ends every rank, error->one aborts them all). What arrives
+    // here is anything else (out of memory, a dustsim error the style does not
+    // turn into a LAMMPS error), perhaps on one rank only: its partners would
+    // wait in their next collective, so it aborts them all.
+    std::fprintf(stderr, "dustsim-lammps: error: %s\n", e.what());
+    MPI_Abort(MPI_COMM_WORLD, 1);
   }
   MPI_Finalize();
   return 0;

@@ -92,11 +92,13 @@ LawSettings parse_coeff(const std::string& source, const std::vector<std::string
   return law;
 }
 
-ModelSettings model_for_time_step(const LawSettings& law, double dt, double speed, double smallest_radius) {
+ModelSettings model_for_time_step(const LawSettings& law, double dt, double speed, double smallest_radius,
+                                  double smallest_density) {
   ModelSettings model = law.model;
   model.time_step = dt;
   Material grains = law.material;
   grains.grain_radius = smallest_radius;
+  grains.density = smallest_density;
   grains.grain_radius_spread = 0.0;
   check_time_step(grains, model, speed);
   return model;

@@ -40,9 +40,10 @@ LawSettings parse_coeff(const std::string& source, const std::vector<std::string
 // friction regularisation eta = c m / dt is derived for (docs/model.md,
 // "Terms"). Throws InputError (model.time_step) for a dt above a twentieth of
 // the Hertz contact time at `speed` [m/s] of two grains of the atoms'
-// smallest radius [m] and the material's density (io/config.hpp,
-// check_time_step): the law's terms take each pair's radii from the atoms,
-// so only this check reads a grain radius.
-ModelSettings model_for_time_step(const LawSettings& law, double dt, double speed, double smallest_radius);
+// smallest radius [m] and smallest density [kg/m^3] (io/config.hpp,
+// check_time_step): the law's terms take each pair's radii and masses from
+// the atoms, so only this check reads a grain radius and density.
+ModelSettings model_for_time_step(const LawSettings& law, double dt, double speed, double smallest_radius,
+                                  double smallest_density);
 
 }  // namespace dustsim::lammps

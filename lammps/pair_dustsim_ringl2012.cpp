@@ -98,13 +98,25 @@ void PairDustsimRingl2012::coeff(int narg, char** arg) {
     for (int j = i; j <= atom->ntypes; ++j) setflag[i][j] = 1;
 }
 
+// Every rank reads the source (a configuration file is read on each): where
+// all fail alike (a bad key, a missing file) error->all reports it once; where
+// only some fail (a file one node cannot read), those abort the run
+// (error->one), and the others wait in error->all's barrier, not in a collective
+// of their own.
 void PairDustsimRingl2012::parse_law() {
+  std::string failure;
   try {
     law_ = std::make_unique<dustsim::lammps::LawSettings>(
         dustsim::lammps::parse_coeff(coeff_source_, coeff_overrides_, *style_));
   } catch (const dustsim::InputError& e) {
-    error->all(FLERR, kName + ": pair_coeff: " + e.what());
+    failure = kName + ": pair_coeff: " + e.what();
   }
+  int failed_here = failure.empty() ? 0 : 1, failed_anywhere = 0, failed_everywhere = 0;
+  MPI_Allreduce(&failed_here, &failed_anywhere, 1, MPI_INT, MPI_MAX, world);
+  MPI_Allreduce(&failed_here, &failed_everywhere, 1, MPI_INT, MPI_MIN, world);
+  if (failed_everywhere) error->all(FLERR, failure);
+  if (failed_here) error->one(FLERR, failure + " (on this rank only)");
+  if (failed_anywhere) error->all(FLERR, kName + ": pair_coeff failed on another rank (its message above)");
 }
 
 void PairDustsimRingl2012::init_style() {
@@ -119,13 +131,17 @@ void PairDustsimRingl2012::init_style() {
   if (!law_) error->all(FLERR, kName + ": no pair_coeff * * SOURCE before the run");
   parse_law();  // with the pair_style switches in force now
 
-  double local_max = 0.0, local_min = INFINITY;
+  double local_max = 0.0, local_min[2] = {INFINITY, INFINITY}, global_min[2];
   for (int i = 0; i < atom->nlocal; ++i) {
-    local_max = std::max(local_max, atom->radius[i]);
-    local_min = std::min(local_min, atom->radius[i]);
+    const double r = atom->radius[i];
+    local_max = std::max(local_max, r);
+    local_min[0] = std::min(local_min[0], r);
+    local_min[1] = std::min(local_min[1], atom->rmass[i] / dustsim::sphere_mass(r, 1.0));
   }
   MPI_Allreduce(&local_max, &max_radius_, 1, MPI_DOUBLE, MPI_MAX, world);
-  MPI_Allreduce(&local_min, &min_radius_, 1, MPI_DOUBLE, MPI_MIN, world);
+  MPI_Allreduce(local_min, global_min, 2, MPI_DOUBLE, MPI_MIN, world);
+  min_radius_ = global_min[0];
+  min_density_ = global_min[1];
   if (!(min_radius_ > 0.0)) error->all(FLERR, kName + ": every atom needs a radius > 0 (a diameter in the data file)");
 
   if (comm->me == 0 && std::fabs(law_->model.time_step - update->dt) > 1e-9 * update->dt)
@@ -135,6 +151,10 @@ void PairDustsimRingl2012::init_style() {
   build_model(style_->speed ? *style_->speed : velocity_span());
   neighbor->request(this, instance_me);
 }
+
+double PairDustsimRingl2012::atom2cut(int i) { return 2.0 * atom->radius[i]; }
+
+double PairDustsimRingl2012::radii2cut(double r1, double r2) { return r1 + r2; }
 
 double PairDustsimRingl2012::init_one(int, int) {
   // Contacts exist while d < R_i + R_j <= 2 R_max; the neighbour skin comes on top.
@@ -151,7 +171,7 @@ void PairDustsimRingl2012::build_model(double speed) {
   checked_speed_ = speed;
   try {
     model_ = std::make_unique<dustsim::ContactModel>(
-        law_->material, dustsim::lammps::model_for_time_step(*law_, update->dt, speed, min_radius_));
+        law_->material, dustsim::lammps::model_for_time_step(*law_, update->dt, speed, min_radius_, min_density_));
   } catch (const dustsim::InputError& e) {
     error->all(FLERR, kName + ": LAMMPS's timestep at a relative speed of " + dustsim::format_value(speed) +
                           " m/s (the style's `speed` keyword, else the largest in the state): " + e.what());

@@ -47,6 +47,10 @@ class PairDustsimRingl2012 : public Pair {
   void init_style() override;
   double init_one(int, int) override;
   void reset_dt() override;
+  // The cutoff of atom i and of a pair of radii, for neighbor multi
+  // (LAMMPS's finite-size styles): the grains touch while d < R_i + R_j.
+  double atom2cut(int i) override;
+  double radii2cut(double r1, double r2) override;
 
  private:
   // The largest relative speed of any two atoms now, bounded by the span of
@@ -68,6 +72,7 @@ class PairDustsimRingl2012 : public Pair {
   double checked_speed_ = 0.0;  // the speed the time step was last checked at [m/s]
   double max_radius_ = 0.0;     // the largest atom radius at init [m]
   double min_radius_ = 0.0;     // the smallest, for the time-step check [m]
+  double min_density_ = 0.0;    // the smallest m / (4/3 pi r^3) of the atoms, for the same [kg/m^3]
 };
 
 }  // namespace LAMMPS_NS

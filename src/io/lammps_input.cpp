@@ -68,6 +68,17 @@ double lammps_bin_size(double box_side, double max_radius, double skin) {
 }
 
 std::string lammps_input_text(const LammpsRun& run) {
+  // The dump's columns: dustsim's own dump columns that LAMMPS can give (io/lammps_dump.hpp reads them by name).
+  const char* const kColumns = "id type xu yu zu vx vy vz omegax omegay omegaz radius mass i_cluster";
+  // LAMMPS dumps at multiples of the interval only: a run whose last step is
+  // not one appends its last frame, which `dustsim analyze` reads by default.
+  const std::uint64_t every = std::max<std::uint64_t>(run.dump_every, 1);
+  const std::string last_frame =
+      run.steps % every == 0 ? std::string()
+                             : fmt::format("# The last step as the dump's last frame ({} is not a multiple of {}).\n"
+                                           "write_dump      all custom {} {} modify sort id format float %.17g "
+                                           "append yes\n",
+                                           run.steps, every, run.dump_file, kColumns);
   std::string s = run.header;
   if (!s.empty() && s.back() != '\n') s += '\n';
   const char* boundary = run.periodic ? "p p p" : "s s s";
@@ -95,15 +106,16 @@ compute         spin all erotate/sphere
 thermo_style    custom step time ke c_spin pe
 thermo_modify   norm no format float %.10g
 thermo          {thermo}
-dump            trajectory all custom {dump_every} {dump} id type xu yu zu vx vy vz omegax omegay omegaz radius mass i_cluster
+dump            trajectory all custom {dump_every} {dump} {columns}
 dump_modify     trajectory sort id format float %.17g
 run             {steps}
-)",
+{last_frame})",
                    fmt::arg("boundary", boundary), fmt::arg("data", run.data_file), fmt::arg("speed", run.speed),
                    fmt::arg("config", run.config_file), fmt::arg("skin", run.skin), fmt::arg("bin", run.bin_size), fmt::arg("dt", run.time_step),
                    fmt::arg("thermo", std::max<std::uint64_t>(run.thermo_every, 1)),
-                   fmt::arg("dump_every", std::max<std::uint64_t>(run.dump_every, 1)), fmt::arg("dump", run.dump_file),
-                   fmt::arg("steps", run.steps));
+                   fmt::arg("dump_every", every), fmt::arg("dump", run.dump_file),
+                   fmt::arg("steps", run.steps), fmt::arg("columns", kColumns),
+                   fmt::arg("last_frame", last_frame));
   return s;
 }
 

@@ -92,7 +92,8 @@ ke_dustsim = timeseries["kinetic_translational"][-1]
 
 for ranks in (1, 2):
     lmp = os.path.join(WORK, f"lammps-{ranks}")
-    run([DUSTSIM, "export-lammps", "--run", ds, "--out", lmp, "--dump-every", "500"])
+    # 300 does not divide the 1000 steps: the script appends the last step as the dump's last frame.
+    run([DUSTSIM, "export-lammps", "--run", ds, "--out", lmp, "--dump-every", "500" if ranks == 1 else "300"])
     out = mpirun(ranks, "in.collision", lmp).stdout
     step, d = last_frame(os.path.join(lmp, "trajectory.dump"))
     check(step == 1000 and len(d["id"]) == len(grains), f"{ranks} rank(s): the dump's last frame is step 1000 of all grains")
@@ -186,7 +187,8 @@ bad = {
                'model.contact = "jkr-dt": pair dustsim/ringl2012 runs the "ringl2012" law only'),
     # Grains of 0.1 um: their contacts at 5 m/s last 4.4e-10 s, and dt = 5e-11 s is above a twentieth of
     # that (the check reads the atoms' smallest radius, not the preset's 0.76 um, for which dt passes).
-    "small-grains": (script.replace("pair_style      dustsim", "set type * diameter 2e-7\npair_style      dustsim"),
+    "small-grains": (script.replace("pair_style      dustsim",
+                                    "set type * diameter 2e-7\nset type * density 2000\npair_style      dustsim"),
                      "model.time_step = 5e-11: must be <="),
 }
 for name, (text, message) in bad.items():
