@@ -1,7 +1,6 @@
 // `dustsim export-lammps`: a collision as LAMMPS input, to run with the pair
 // style dustsim/ringl2012 under dustsim-lammps (docs/lammps.md).
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -12,7 +11,6 @@
 #include "dustsim/version.hpp"
 #include "engine/spatial_order.hpp"
 #include "experiments/collision_job.hpp"
-#include "experiments/run_identity.hpp"
 #include "generate/collision_setup.hpp"
 #include "io/atomic_file.hpp"
 #include "io/grain_file.hpp"
@@ -24,22 +22,13 @@ namespace {
 
 const char* const kWritten[] = {"config.toml", "initial.data", "in.collision"};
 
-// A run folder's configuration, with --set changing only what does not
-// change its trajectory (collision.duration, engine.threads, output.*).
-Config run_folder_config(const std::string& dir, const std::vector<std::string>& overrides) {
-  const std::filesystem::path folder(dir);
+// A run folder's configuration (its config.toml beside its initial.grains),
+// --set changing only what does not change its trajectory.
+Config exported_run_config(const std::string& dir, const std::vector<std::string>& overrides) {
   for (const char* name : {"config.toml", "initial.grains"})
-    if (!std::filesystem::exists(folder / name))
+    if (!std::filesystem::exists(std::filesystem::path(dir) / name))
       throw InputError("--run", dir, fmt::format("is not a run folder of `dustsim collide`: it has no {}", name));
-  const std::string path = (folder / "config.toml").string();
-  const Config saved = load_config(path, {});
-  const Config c = load_config(path, overrides);
-  if (const std::vector<std::string> differ = trajectory_differences(c, saved, "--set", "config.toml"); !differ.empty())
-    throw InputError("--set", fmt::format("{}", fmt::join(overrides, " ")),
-                     fmt::format("changes what the run's trajectory depends on ({}): with --run, --set may change "
-                                 "only collision.duration and output.* keys",
-                                 fmt::join(differ, "; ")));
-  return c;
+  return run_folder_config(dir, overrides, "a run exported with --run");
 }
 
 // The state to export: a run folder's initial.grains, or the collision the
@@ -74,7 +63,7 @@ void register_export_lammps(CLI::App& app) {
                   "Steps between frames of trajectory.dump (default: a tenth of the run; the last step is always one)");
   cmd->add_flag("--overwrite", opts->overwrite, "Replace the three files where --out already holds them");
   cmd->callback([opts] {
-    Config config = opts->run.empty() ? load(opts->common) : run_folder_config(opts->run, opts->common.overrides);
+    Config config = opts->run.empty() ? load(opts->common) : exported_run_config(opts->run, opts->common.overrides);
     require_ringl2012(config.model, "dustsim export-lammps (the pair style dustsim/ringl2012)");
     if (opts->dump_every < 0) throw InputError("--dump-every", std::to_string(opts->dump_every), "must be >= 0");
     const std::filesystem::path out(opts->out);

@@ -19,10 +19,6 @@ bool parse_switch(const std::string& key, const std::string& word) {
   throw InputError(fmt::format("{} {}", kStyle, key), word, "must be yes or no");
 }
 
-bool ends_with(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
 }  // namespace
 
 StyleOptions parse_style_options(const std::vector<std::string>& words) {
@@ -41,16 +37,10 @@ StyleOptions parse_style_options(const std::vector<std::string>& words) {
     } else if (key == "clip") {
       o.clip = parse_switch(key, word);
     } else if (key == "speed") {
-      std::size_t used = 0;
-      double v = 0.0;
-      try {
-        v = std::stod(word, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != word.size() || !(v > 0.0) || !std::isfinite(v))
+      const std::optional<double> v = parse_number(word);
+      if (!v || !(*v > 0.0) || !std::isfinite(*v))
         throw InputError(fmt::format("{} speed", kStyle), word, "must be a relative speed > 0 [m/s]");
-      o.speed = v;
+      o.speed = *v;
     } else {
       throw InputError(kStyle, key, "keywords are adhesion, damping, friction, clip (yes|no) and speed (m/s)");
     }
@@ -58,8 +48,7 @@ StyleOptions parse_style_options(const std::vector<std::string>& words) {
   return o;
 }
 
-LawSettings parse_coeff(const std::string& source, const std::vector<std::string>& overrides,
-                        const StyleOptions& style) {
+LawSettings parse_coeff(const std::string& source, const std::vector<std::string>& overrides) {
   for (const std::string& o : overrides) {
     const std::string key = o.substr(0, o.find('='));
     if (o.find('=') == std::string::npos)
@@ -72,7 +61,7 @@ LawSettings parse_coeff(const std::string& source, const std::vector<std::string
   }
   std::vector<std::string> all;
   std::optional<std::string> file;
-  if (ends_with(source, ".toml")) {
+  if (source.ends_with(".toml")) {
     file = source;
   } else {
     all.push_back("material.preset=" + source);  // an unknown name: InputError naming the presets
@@ -85,16 +74,16 @@ LawSettings parse_coeff(const std::string& source, const std::vector<std::string
                      "pair dustsim/ringl2012 runs the \"ringl2012\" law only: the \"jkr-dt\" law keeps a history "
                      "per contact, which needs LAMMPS's neighbour-history API (fix NEIGH_HISTORY), absent from "
                      "the LAMMPS headers this adapter is built against");
-  if (style.adhesion) law.model.adhesion = *style.adhesion;
-  if (style.damping) law.model.damping = *style.damping;
-  if (style.friction) law.model.friction = *style.friction;
-  if (style.clip) law.model.clip_repulsion = *style.clip;
   return law;
 }
 
-ModelSettings model_for_time_step(const LawSettings& law, double dt, double speed, double smallest_radius,
-                                  double smallest_density) {
+ModelSettings model_for_run(const LawSettings& law, const StyleOptions& style, double dt, double speed,
+                            double smallest_radius, double smallest_density) {
   ModelSettings model = law.model;
+  if (style.adhesion) model.adhesion = *style.adhesion;
+  if (style.damping) model.damping = *style.damping;
+  if (style.friction) model.friction = *style.friction;
+  if (style.clip) model.clip_repulsion = *style.clip;
   model.time_step = dt;
   Material grains = law.material;
   grains.grain_radius = smallest_radius;

@@ -33,17 +33,17 @@ struct LawSettings {
   Material material;
   ModelSettings model;
 };
-LawSettings parse_coeff(const std::string& source, const std::vector<std::string>& overrides,
-                        const StyleOptions& style);
+LawSettings parse_coeff(const std::string& source, const std::vector<std::string>& overrides);
 
-// The model for LAMMPS's time step dt [s]: the integrator's, which the
-// friction regularisation eta = c m / dt is derived for (docs/model.md,
-// "Terms"). Throws InputError (model.time_step) for a dt above a twentieth of
+// The model a run evaluates: the law's, with the style's switches, for
+// LAMMPS's time step dt [s] (the integrator's, which the friction
+// regularisation eta = c m / dt is derived for: docs/model.md, "Terms").
+// Throws InputError (model.time_step) for a dt above a twentieth of
 // the Hertz contact time at `speed` [m/s] of two grains of the atoms'
 // smallest radius [m] and smallest density [kg/m^3] (io/config.hpp,
 // check_time_step): the law's terms take each pair's radii and masses from
 // the atoms, so only this check reads a grain radius and density.
-ModelSettings model_for_time_step(const LawSettings& law, double dt, double speed, double smallest_radius,
-                                  double smallest_density);
+ModelSettings model_for_run(const LawSettings& law, const StyleOptions& style, double dt, double speed,
+                            double smallest_radius, double smallest_density);
 
 }  // namespace dustsim::lammps

@@ -90,9 +90,7 @@ void PairDustsimRingl2012::coeff(int narg, char** arg) {
     error->all(FLERR, kName + ": pair_coeff " + arg[0] + " " + arg[1] +
                           ": must be * * (one law for every atom type: the grains' radii and masses come from "
                           "the atoms)");
-  coeff_source_ = arg[2];
-  coeff_overrides_ = words_of(narg, arg, 3);
-  parse_law();
+  parse_law(arg[2], words_of(narg, arg, 3));
   if (!allocated) allocate();
   for (int i = 1; i <= atom->ntypes; ++i)
     for (int j = i; j <= atom->ntypes; ++j) setflag[i][j] = 1;
@@ -103,11 +101,10 @@ void PairDustsimRingl2012::coeff(int narg, char** arg) {
 // only some fail (a file one node cannot read), those abort the run
 // (error->one), and the others wait in error->all's barrier, not in a collective
 // of their own.
-void PairDustsimRingl2012::parse_law() {
+void PairDustsimRingl2012::parse_law(const std::string& source, const std::vector<std::string>& overrides) {
   std::string failure;
   try {
-    law_ = std::make_unique<dustsim::lammps::LawSettings>(
-        dustsim::lammps::parse_coeff(coeff_source_, coeff_overrides_, *style_));
+    law_ = std::make_unique<dustsim::lammps::LawSettings>(dustsim::lammps::parse_coeff(source, overrides));
   } catch (const dustsim::InputError& e) {
     failure = kName + ": pair_coeff: " + e.what();
   }
@@ -129,7 +126,6 @@ void PairDustsimRingl2012::init_style() {
     error->all(FLERR, kName + " takes SI units (dustsim's parameters are in m, kg and s): add `units si`, "
                               "not units " + update->unit_style);
   if (!law_) error->all(FLERR, kName + ": no pair_coeff * * SOURCE before the run");
-  parse_law();  // with the pair_style switches in force now
 
   double local_max = 0.0, local_min[2] = {INFINITY, INFINITY}, global_min[2];
   for (int i = 0; i < atom->nlocal; ++i) {
@@ -171,7 +167,8 @@ void PairDustsimRingl2012::build_model(double speed) {
   checked_speed_ = speed;
   try {
     model_ = std::make_unique<dustsim::ContactModel>(
-        law_->material, dustsim::lammps::model_for_time_step(*law_, update->dt, speed, min_radius_, min_density_));
+        law_->material,
+        dustsim::lammps::model_for_run(*law_, *style_, update->dt, speed, min_radius_, min_density_));
   } catch (const dustsim::InputError& e) {
     error->all(FLERR, kName + ": LAMMPS's timestep at a relative speed of " + dustsim::format_value(speed) +
                           " m/s (the style's `speed` keyword, else the largest in the state): " + e.what());

@@ -60,13 +60,12 @@ class PairDustsimRingl2012 : public Pair {
   void build_model(double speed);
   void allocate();
 
-  // The law from pair_coeff's words (kept: a pair_style given again changes
-  // the switches, and each run's init_style applies them anew).
-  void parse_law();
+  // The law from pair_coeff's words; the pair_style switches in force at a
+  // run's start are applied then (build_model), so a pair_style given again
+  // changes them.
+  void parse_law(const std::string& source, const std::vector<std::string>& overrides);
 
   std::unique_ptr<dustsim::lammps::StyleOptions> style_;
-  std::string coeff_source_;
-  std::vector<std::string> coeff_overrides_;
   std::unique_ptr<dustsim::lammps::LawSettings> law_;
   std::unique_ptr<dustsim::ContactModel> model_;
   double checked_speed_ = 0.0;  // the speed the time step was last checked at [m/s]

@@ -9,6 +9,16 @@ namespace dustsim {
 
 std::string format_value(double v) { return fmt::format("{:g}", v); }
 
+std::optional<double> parse_number(const std::string& text) {
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used == text.size()) return v;
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
+}
+
 static void require_finite(const std::string& key, double v) {
   if (!std::isfinite(v)) throw InputError(key, format_value(v), "must be a finite number");
 }

@@ -1,10 +1,15 @@
 #pragma once
 // Range checks that throw InputError with the key, the value and what is allowed.
+#include <optional>
 #include <string>
 
 namespace dustsim {
 
 std::string format_value(double v);
+
+// The number a whole text spells (std::stod's syntax: inf and nan too);
+// nullopt where any of it is not part of one.
+std::optional<double> parse_number(const std::string& text);
 
 void require_positive(const std::string& key, double v, const std::string& unit);
 void require_non_negative(const std::string& key, double v, const std::string& unit);

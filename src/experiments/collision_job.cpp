@@ -277,16 +277,22 @@ Config load_run_config(const std::string& run_dir, const std::vector<std::string
     throw InputError("--resume", run_dir, "is not a run folder of `dustsim collide`: it has no config.toml");
   if (!std::filesystem::exists(path_in(run_dir, "checkpoint.bin")))
     throw InputError("--resume", run_dir, "has no checkpoint.bin yet: start the run again instead");
+  return run_folder_config(run_dir, overrides, "a resumed run");
+}
+
+Config run_folder_config(const std::string& run_dir, const std::vector<std::string>& overrides,
+                         const std::string& what) {
+  const std::string path = path_in(run_dir, "config.toml");
   const Config saved = load_config(path, {});
   if (overrides.empty()) return saved;
   const Config c = load_config(path, overrides);
   const std::vector<std::string> differ = trajectory_differences(c, saved, "--set", "config.toml");
   if (!differ.empty())
     throw InputError("--set", fmt::format("{}", fmt::join(overrides, " ")),
-                     fmt::format("changes what the run's trajectory depends on ({}): a resumed run may change only "
+                     fmt::format("changes what the run's trajectory depends on ({}): {} may change only "
                                  "collision.duration, engine.threads and output.* keys; start a new run for other "
                                  "settings",
-                                 fmt::join(differ, "; ")));
+                                 fmt::join(differ, "; "), what));
   return c;
 }
 

@@ -57,7 +57,11 @@ std::uint64_t run_steps(const Config& config);
 // `overrides` (key=value, as --set) laid over it: only keys that do not
 // determine the trajectory (run_identity.hpp: collision.duration,
 // engine.threads, output.*) may change; any other that changes is an
-// InputError naming it.
+// InputError naming it and saying that `what` (e.g. "a resumed run") may not.
+Config run_folder_config(const std::string& run_dir, const std::vector<std::string>& overrides,
+                         const std::string& what);
+// The same for --resume, which needs the folder's config.toml and checkpoint.bin
+// (an InputError naming --resume for either missing).
 Config load_run_config(const std::string& run_dir, const std::vector<std::string>& overrides = {});
 
 // Why the checkpoint in `run_dir` cannot continue a run of `config`: the

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/validate.hpp"
 
 namespace dustsim {
 
@@ -35,16 +36,9 @@ void next(std::istream& in, std::string& line, std::size_t& no, const std::strin
 }
 
 double number(const std::string& text, const std::string& path, std::size_t no, const char* what) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || !std::isfinite(v))
-    fail(path, no, fmt::format("{} '{}' is not a finite number", what, text));
-  return v;
+  const std::optional<double> v = parse_number(text);
+  if (!v || !std::isfinite(*v)) fail(path, no, fmt::format("{} '{}' is not a finite number", what, text));
+  return *v;
 }
 
 std::vector<std::string> words(const std::string& line) {

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/validate.hpp"
 #include "io/config.hpp"
 #include "io/strict_table.hpp"
 
@@ -44,12 +45,7 @@ std::string label(const std::string& key, const std::string& text) {
   std::string value = text;
   if (value.size() >= 2 && (value.front() == '"' || value.front() == '\'') && value.back() == value.front())
     value = value.substr(1, value.size() - 2);  // a string's quotes
-  try {
-    std::size_t used = 0;
-    const double d = std::stod(text, &used);
-    if (used == text.size()) value = fmt::format("{:g}", d);
-  } catch (...) {
-  }
+  if (const std::optional<double> d = parse_number(text)) value = fmt::format("{:g}", *d);
   std::string out = name + value;
   for (char& c : out)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+')) c = '-';
@@ -132,12 +128,8 @@ struct SeedsFor {
 
 // Two values' texts are the same value: equal as numbers if both are, else as text.
 bool same_value(const std::string& a, const std::string& b) {
-  try {
-    std::size_t used_a = 0, used_b = 0;
-    const double x = std::stod(a, &used_a), y = std::stod(b, &used_b);
-    if (used_a == a.size() && used_b == b.size()) return x == y;
-  } catch (...) {
-  }
+  const std::optional<double> x = parse_number(a), y = parse_number(b);
+  if (x && y) return *x == *y;
   return a == b;
 }
 
