@@ -5,7 +5,7 @@ pybind11_add_module(_dustsim module.cpp)
 target_link_libraries(_dustsim PRIVATE dustsim_library dustsim_warnings)
 set_target_properties(_dustsim PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/dustsim)
 
-set(DUSTSIM_PYTHON_FILES __init__.py interpolate.py programs.py progress.py runs.py)
+set(DUSTSIM_PYTHON_FILES __init__.py interpolate.py names.py programs.py progress.py runs.py)
 foreach(file IN LISTS DUSTSIM_PYTHON_FILES)
   add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/python/dustsim/${file}
                      COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/dustsim/${file}

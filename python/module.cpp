@@ -4,13 +4,16 @@
 // arrays. Errors become Python exceptions carrying the CLI's message.
 //
 // Threads and signals: the engine runs with the GIL released; progress
-// callbacks run on the calling thread with the GIL taken again. The module
-// installs no signal handler for collide: at every poll of the run (at least every 1000
-// steps) it asks Python whether a signal arrived (PyErr_CheckSignals), and a
-// KeyboardInterrupt (or an exception in the callback) stops the run as SIGINT
-// stops the CLI: a checkpoint is written, and the exception reaches the caller.
-// grow() alone installs dustsim's handlers, for the growth's duration
-// (GrowthSignals below).
+// callbacks run on the calling thread with the GIL taken again. For the
+// duration of grow() and collide() dustsim's own handlers record SIGINT and
+// SIGTERM (DustsimSignals below), since no Python code runs to notice them
+// while the GIL is released: growing clusters (also those collide() grows
+// before its first step) polls them within a second, and the run at every
+// poll (at least every 1000 steps), which then writes a checkpoint as the CLI
+// does; either raises KeyboardInterrupt. At each poll collide() also asks
+// Python whether another signal's handler raised (PyErr_CheckSignals), and
+// an exception there or in the progress callback stops the run the same way
+// and reaches the caller. Python's handlers are put back afterwards.
 #include <pybind11/functional.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -34,6 +37,7 @@
 #include "experiments/material_report.hpp"
 #include "io/config.hpp"
 #include "io/grain_file.hpp"
+#include "sweep/outcome_table_writer.hpp"
 
 namespace py = pybind11;
 
@@ -108,6 +112,22 @@ struct PendingError {
   }
 };
 
+// dustsim's SIGINT and SIGTERM handlers for a scope (the module's comment
+// above), Python's put back and the recorded signal forgotten at its end.
+class DustsimSignals {
+ public:
+  DustsimSignals() : previous_(install_interrupt_handlers()) { clear_interrupt(); }
+  ~DustsimSignals() {
+    restore_signal_handlers(previous_);
+    clear_interrupt();
+  }
+  DustsimSignals(const DustsimSignals&) = delete;
+  DustsimSignals& operator=(const DustsimSignals&) = delete;
+
+ private:
+  SignalHandlers previous_;
+};
+
 std::string collide(const std::optional<std::string>& file, const std::vector<std::string>& overrides,
                     const std::string& out_dir, bool resume, bool overwrite,
                     const std::optional<py::function>& progress) {
@@ -133,6 +153,7 @@ std::string collide(const std::optional<std::string>& file, const std::vector<st
   };
   nlohmann::json result;
   try {
+    const DustsimSignals signals;
     py::gil_scoped_release release;
     result = run_collision_job(c, job);
   } catch (const Interrupted&) {
@@ -143,29 +164,11 @@ std::string collide(const std::optional<std::string>& file, const std::vector<st
   return result.dump();
 }
 
-// While a cluster grows, with the GIL released, no Python code runs to
-// notice a signal: for that time dustsim's own handlers record SIGINT and
-// SIGTERM, which growth polls (throw_if_interrupted), and an interrupted
-// growth raises KeyboardInterrupt; Python's handlers are put back after.
-class GrowthSignals {
- public:
-  GrowthSignals() : previous_(install_interrupt_handlers()) { clear_interrupt(); }
-  ~GrowthSignals() {
-    restore_signal_handlers(previous_);
-    clear_interrupt();
-  }
-  GrowthSignals(const GrowthSignals&) = delete;
-  GrowthSignals& operator=(const GrowthSignals&) = delete;
-
- private:
-  SignalHandlers previous_;
-};
-
 py::tuple grow(const std::optional<std::string>& file, const std::vector<std::string>& overrides) {
   const Config c = load(file, overrides);
   DescribedCluster cl;
   {
-    const GrowthSignals signals;
+    const DustsimSignals signals;
     py::gil_scoped_release release;
     cl = grow_described_cluster(c);
   }
@@ -267,6 +270,10 @@ PYBIND11_MODULE(_dustsim, m) {
   m.def("collide", &collide, py::arg("config_file"), py::arg("overrides"), py::arg("out_dir"), py::arg("resume"),
         py::arg("overwrite"), py::arg("progress"));
   m.def("read_grains", &read_grains, py::arg("path"));
+  // The outcome table's columns (name, unit, definition) in "si" or "cgs":
+  // read_table's units for a CSV table.
+  m.def("table_columns", [](const std::string& units) { return outcome_table_columns(parse_table_units(units)).dump(); },
+        py::arg("units"));
   m.def("write_grains", &write_grains, py::arg("path"), py::arg("metadata"), py::arg("position"),
         py::arg("velocity"), py::arg("spin"), py::arg("radius"), py::arg("id"), py::arg("origin"));
 }

@@ -109,6 +109,10 @@ if(DUSTSIM_BUILD_PYTHON)
   # The interpolating reader of outcome tables on a synthetic table.
   add_test(NAME python_interpolate COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_interpolate.py)
   set_tests_properties(python_interpolate PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+  # One vocabulary: the table's, load_study's and the arguments' names against the config keys and the mapping.
+  add_test(NAME python_names COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_names.py
+           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/names-work)
+  set_tests_properties(python_names PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
   # cmake --install into a temporary prefix; the package and examples from an unrelated folder.
   add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python/install_test.sh ${CMAKE_BINARY_DIR}
            ${DUSTSIM_PYTHON_INSTALL_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install-work)

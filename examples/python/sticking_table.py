@@ -30,8 +30,8 @@ def main():
     fig, ax = plt.subplots(figsize=(6, 4))
     lines = {}
     for row in table["rows"]:
-        key = "averaged over b" if row["averaged_over_b"] else f"b = {row['b_over_R']:g} R"
-        lines.setdefault(key, []).append((row["v"], row["sticking_probability"], row["runs"]))
+        key = "averaged over b" if row["averaged_over_b"] else f"b = {row['impact_parameter']:g} R"
+        lines.setdefault(key, []).append((row["speed"], row["sticking_probability"], row["runs"]))
     for key, points in lines.items():
         points.sort()
         ax.plot([p[0] for p in points], [p[1] for p in points], "o-" if "averaged" not in key else "k--", label=key)

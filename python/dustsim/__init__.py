@@ -3,7 +3,7 @@ and studies back (docs/python.md).
 
     import dustsim
     dustsim.material("silica")["rolling_energy"]           # J
-    c = dustsim.grow(n=1000, phi=0.2)                       # c["positions"]: (n, 3) m
+    c = dustsim.grow(grains=1000, filling_factor=0.2)      # c["positions"]: (n, 3) m
     r = dustsim.collide({"collision": {"grains": 500, "speed": 5.0}}, out="runs/py")
     run = dustsim.load_run("runs/py")                        # results, time series, states
     df = dustsim.load_study("runs/phase-diagram-quick")      # one row per run
@@ -30,6 +30,7 @@ from typing import Any, Optional, Union
 from . import _dustsim
 from ._dustsim import InputError, SimulationError
 from .interpolate import outcome_at
+from .names import new_arguments
 from .programs import analyze, executable, sweep, table
 from .progress import Progress, reporter
 from .runs import load_run, load_study, read_grains, read_table, write_grains
@@ -106,25 +107,30 @@ def material(preset: str = "silica", config: Optional[Config] = None,
     return json.loads(_dustsim.material_report(file, [f'material.preset="{preset}"'] + overrides))
 
 
-def grow(n: Optional[int] = None, phi: Optional[float] = None, seed: Optional[int] = None, kind: Optional[str] = None,
-         radius: Optional[float] = None, config: Optional[Config] = None,
-         set: Optional[Overrides] = None) -> dict[str, Any]:
+def grow(grains: Optional[int] = None, filling_factor: Optional[float] = None, seed: Optional[int] = None,
+         cluster_kind: Optional[str] = None, cluster_radius: Optional[float] = None, config: Optional[Config] = None,
+         set: Optional[Overrides] = None, **old_names: Any) -> dict[str, Any]:
     """A cluster as `dustsim grow --json` describes it, plus its grains:
     "positions" (n, 3) [m] and "radii" (n) [m], and "grains" (every per-grain
     array: position, velocity, spin, radius, mass, id, origin).
 
-    n: grains; phi: target filling factor; kind: random, bpca, bcca, bam1, bam2
-    or compact; radius: the fixed cluster radius R [m] (random clusters)."""
+    The arguments are the collision.* keys of the same names: grains;
+    filling_factor, the target; cluster_kind: random, bpca, bcca, bam1, bam2
+    or compact; cluster_radius: the fixed cluster radius R [m] (random
+    clusters). The old names n, phi, kind and radius still work, with a
+    DeprecationWarning (dustsim.names)."""
+    given = new_arguments("grow", old_names, {"grains": grains, "filling_factor": filling_factor,
+                                              "cluster_kind": cluster_kind, "cluster_radius": cluster_radius})
     file, overrides = _sources(config, set)
-    for key, value in (("grains", n), ("filling_factor", phi), ("seed", seed), ("cluster_kind", kind),
-                       ("cluster_radius", radius)):
+    for key, value in (("grains", given["grains"]), ("filling_factor", given["filling_factor"]), ("seed", seed),
+                       ("cluster_kind", given["cluster_kind"]), ("cluster_radius", given["cluster_radius"])):
         if value is not None:
             overrides.append(f"collision.{key}={_toml_value(value)}")
-    report, grains = _dustsim.grow(file, overrides)
+    report, arrays = _dustsim.grow(file, overrides)
     out = json.loads(report)
-    out["grains"] = grains
-    out["positions"] = grains["position"]
-    out["radii"] = grains["radius"]
+    out["grains"] = arrays
+    out["positions"] = arrays["position"]
+    out["radii"] = arrays["radius"]
     return out
 
 

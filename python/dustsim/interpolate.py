@@ -1,17 +1,18 @@
 """An outcome table (docs/tables.md) as a function of the impact: the value of
-a column at a speed v and an impact parameter b between the table's sampled
+a column at a speed and an impact parameter between the table's sampled
 ones, for a coagulation code that needs outcomes off the study's grid.
 
     import dustsim
     t = dustsim.read_table("runs/study/report/outcome_table.json")
-    p = dustsim.outcome_at(t, "sticking_probability", v=7.0, b=0.3)       # one b
-    p = dustsim.outcome_at(t, "sticking_probability", v=7.0)              # the average over b
-    f = dustsim.outcome_at(t, "mass_fraction", v=7.0, b=0.3)             # a size-bin array
+    p = dustsim.outcome_at(t, "sticking_probability", speed=7.0, impact_parameter=0.3)  # one b
+    p = dustsim.outcome_at(t, "sticking_probability", speed=7.0)    # the average over b
+    f = dustsim.outcome_at(t, "mass_fraction", speed=7.0, impact_parameter=0.3)  # a size-bin array
 
-Linear in log v between the two sampled speeds around v, and linear in b/R
-between the two sampled b/R around b (the rows of one b); without b, the
-rows averaged over b, in log v alone. The partners are not interpolated:
-their grains (n_a, n_b) and the other partner columns (cluster_kind,
+Linear in log v between the two sampled speeds around the speed, and linear
+in b/R between the two sampled b/R around the impact parameter (the rows of
+one b); without it, the rows averaged over b, in log v alone. The partners
+are not interpolated: their grains (grains, grains_b) and the other partner
+columns (cluster_kind,
 material, filling_factor_target, conditions) must be those of rows of the
 table, since outcomes change with size and structure in ways a line between
 two sampled sizes need not follow (docs/size-study.md). Outside the sampled
@@ -25,7 +26,9 @@ import math
 import os
 from typing import Any, Optional, Sequence
 
-PARTNER_COLUMNS = ("n_a", "n_b", "cluster_kind", "material", "filling_factor_target", "conditions")
+from .names import new_arguments, renamed_columns
+
+PARTNER_COLUMNS = ("grains", "grains_b", "cluster_kind", "material", "filling_factor_target", "conditions")
 
 
 def _rows(table: Any) -> list[dict]:
@@ -35,13 +38,13 @@ def _rows(table: Any) -> list[dict]:
         from .runs import read_table
         table = read_table(table)
     if isinstance(table, dict) and "rows" in table:
-        return list(table["rows"])
+        return [renamed_columns(r) for r in table["rows"]]
     if hasattr(table, "to_dict"):  # a pandas DataFrame
-        return table.to_dict("records")
+        return [renamed_columns(r) for r in table.to_dict("records")]
     if isinstance(table, dict):  # a dict of arrays
         names = list(table)
         count = len(table[names[0]]) if names else 0
-        return [{name: table[name][k] for name in names} for k in range(count)]
+        return [renamed_columns({name: table[name][k] for name in names}) for k in range(count)]
     raise TypeError("outcome_at(table, ...): table must be an outcome table (read_table's result) or its path, "
                     f"not {type(table).__name__}")
 
@@ -66,7 +69,7 @@ def _partners(rows: list[dict], given: dict) -> list[dict]:
     if len(groups) > 1:
         listed = "; ".join(", ".join(f"{c}={g[k]}" for k, c in enumerate(PARTNER_COLUMNS)) for g in sorted(groups))
         raise ValueError(f"outcome_at: the table holds several partners ({listed}): name them "
-                         f"(n_a=..., n_b=..., or partners={{column: value}})")
+                         f"(grains=..., grains_b=..., or partners={{column: value}})")
     return rows
 
 
@@ -103,39 +106,45 @@ def _mix(a: Any, b: Any, t: float) -> Any:
     return (1.0 - t) * a + t * b
 
 
-def outcome_at(table: Any, column: str, v: float, b: Optional[float] = None, n_a: Optional[int] = None,
-               n_b: Optional[int] = None, partners: Optional[dict] = None) -> Any:
+def outcome_at(table: Any, column: str, speed: Optional[float] = None, impact_parameter: Optional[float] = None,
+               grains: Optional[int] = None, grains_b: Optional[int] = None, partners: Optional[dict] = None,
+               **old_names: Any) -> Any:
     """The value of `column` (a number, or a list for the size-bin arrays of a
-    JSON table) at relative speed v [m/s] and impact parameter b [b/R], linear
-    in log v and in b between the table's sampled values; b None: the rows
-    averaged over b. n_a, n_b and `partners` (other partner columns and their
-    values) select the partners where the table holds several."""
+    JSON table) at relative speed `speed` [m/s] and `impact_parameter` [b/R],
+    linear in log v and in b between the table's sampled values;
+    impact_parameter None: the rows averaged over b. grains, grains_b and
+    `partners` (other partner columns and their values) select the partners
+    where the table holds several. A table of schema 1 to 4 is read under
+    today's column names (dustsim.names); the old argument names v, b, n_a,
+    n_b still work, with a DeprecationWarning."""
+    given = new_arguments("outcome_at", old_names, {"speed": speed, "impact_parameter": impact_parameter,
+                                                    "grains": grains, "grains_b": grains_b})
+    speed, b = given["speed"], given["impact_parameter"]
     if not isinstance(column, str):
-        raise TypeError(f"outcome_at(table, column, v, b=None, n_a=None, n_b=None, partners=None): column must be "
-                        f"a column name, not {type(column).__name__}")
-    if not isinstance(v, (int, float)) or not v > 0:
-        raise ValueError(f"outcome_at: v = {v!r} must be a speed > 0 (m/s)")
-    given = dict(partners or {})
-    if n_a is not None:
-        given["n_a"] = n_a
-    if n_b is not None:
-        given["n_b"] = n_b
-    rows = _partners(_rows(table), given)
+        raise TypeError(f"outcome_at(table, column, speed, impact_parameter=None, grains=None, grains_b=None, "
+                        f"partners=None): column must be a column name, not {type(column).__name__}")
+    if isinstance(speed, bool) or not isinstance(speed, (int, float)) or not speed > 0:
+        raise ValueError(f"outcome_at: speed = {speed!r} must be a speed > 0 (m/s)")
+    chosen = renamed_columns(dict(partners or {}))
+    for name in ("grains", "grains_b"):
+        if given[name] is not None:
+            chosen[name] = given[name]
+    rows = _partners(_rows(table), chosen)
     if b is None:
-        by_v = {float(r["v"]): r for r in rows if _is_average(r)}
-        lo, hi = _bracket(sorted(by_v), float(v), "v")
-        at = lambda s: _value(by_v.get(s), column, f"v = {s:g} m/s, averaged over b")  # noqa: E731
-        return at(lo) if lo == hi else _mix(at(lo), at(hi), math.log(v / lo) / math.log(hi / lo))
-    cells = {(float(r["v"]), float(r["b_over_R"])): r for r in rows if not _is_average(r)}
-    v_lo, v_hi = _bracket(sorted({k[0] for k in cells}), float(v), "v")
-    b_lo, b_hi = _bracket(sorted({k[1] for k in cells}), float(b), "b")
+        by_v = {float(r["speed"]): r for r in rows if _is_average(r)}
+        lo, hi = _bracket(sorted(by_v), float(speed), "speed")
+        at = lambda s: _value(by_v.get(s), column, f"speed = {s:g} m/s, averaged over b")  # noqa: E731
+        return at(lo) if lo == hi else _mix(at(lo), at(hi), math.log(speed / lo) / math.log(hi / lo))
+    cells = {(float(r["speed"]), float(r["impact_parameter"])): r for r in rows if not _is_average(r)}
+    v_lo, v_hi = _bracket(sorted({k[0] for k in cells}), float(speed), "speed")
+    b_lo, b_hi = _bracket(sorted({k[1] for k in cells}), float(b), "impact_parameter")
 
     def at(s: float, c: float) -> Any:
-        return _value(cells.get((s, c)), column, f"v = {s:g} m/s, b = {c:g} R")
+        return _value(cells.get((s, c)), column, f"speed = {s:g} m/s, impact_parameter = {c:g} R")
 
     def along_b(s: float) -> Any:
         return at(s, b_lo) if b_lo == b_hi else _mix(at(s, b_lo), at(s, b_hi), (b - b_lo) / (b_hi - b_lo))
 
     if v_lo == v_hi:
         return along_b(v_lo)
-    return _mix(along_b(v_lo), along_b(v_hi), math.log(v / v_lo) / math.log(v_hi / v_lo))
+    return _mix(along_b(v_lo), along_b(v_hi), math.log(speed / v_lo) / math.log(v_hi / v_lo))

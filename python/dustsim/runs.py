@@ -13,6 +13,7 @@ from typing import Any, Optional, Union
 import numpy as np
 
 from . import _dustsim
+from .names import TABLE_COLUMNS_BEFORE_5, renamed_columns
 
 try:
     import pandas as _pandas
@@ -144,14 +145,14 @@ def load_run(run_dir: PathLike) -> dict[str, Any]:
 # The columns load_study takes from every run: the set-up, then the outcome.
 _SETUP = {"grains": ("config", "collision", "grains"), "speed": ("config", "collision", "speed"),
           "impact_parameter": ("config", "collision", "impact_parameter"),
-          "filling_factor_initial": ("config", "collision", "filling_factor"),
+          "filling_factor_target": ("config", "collision", "filling_factor"),
           "cluster_kind": ("config", "collision", "cluster_kind"), "boundary": ("config", "collision", "boundary"),
           "seed": ("config", "collision", "seed"), "material": ("config", "material", "preset")}
 _OUTCOME = ("outcome", "n1", "n2", "n_s", "x", "filling_factor", "fragment_count", "contacts", "settled",
             "settled_time", "steps_run", "time", "wall_seconds", "cluster_radius")
 # The unit of each numeric column of load_study (DataFrame.attrs["units"]):
 # "1" for a dimensionless number, "R" for a fraction of the clusters' radius.
-_UNITS = {"grains": "grains", "speed": "m/s", "impact_parameter": "R", "filling_factor_initial": "1",
+_UNITS = {"grains": "grains", "speed": "m/s", "impact_parameter": "R", "filling_factor_target": "1",
           "seed": "1", "n1": "grains", "n2": "grains", "n_s": "1", "x": "1", "filling_factor": "1",
           "fragment_count": "fragments", "contacts": "contacts", "settled_time": "s", "steps_run": "steps",
           "time": "s", "wall_seconds": "s", "cluster_radius": "m"}
@@ -168,7 +169,8 @@ def _get(d, path):
 def load_study(study_dir: PathLike) -> Any:
     """Every finished run of a study folder (jobs/*/results.json), one row
     each: "job", the set-up (grains, speed [m/s], impact_parameter [fraction
-    of R], filling_factor_initial, cluster_kind, boundary, seed, material)
+    of R], filling_factor_target (collision.filling_factor), cluster_kind,
+    boundary, seed, material)
     and the outcome (outcome, n1, n2, n_s, x, filling_factor, fragment_count,
     contacts, settled, settled_time [s], steps_run, time [s], wall_seconds,
     cluster_radius [m]). A DataFrame with pandas, its attrs["units"] the unit of
@@ -193,9 +195,33 @@ def load_study(study_dir: PathLike) -> Any:
 
 
 def read_table(path: PathLike) -> Any:
-    """An outcome table written by `dustsim table` (docs/tables.md): a JSON
-    table as a dict, a CSV table as a DataFrame (or dict of arrays)."""
+    """An outcome table written by `dustsim table` (docs/tables.md), under
+    today's column names (a table of schema 1 to 4 has its renamed columns
+    renamed, dustsim.names): a JSON table as a dict (its "columns" give each
+    column's unit), a CSV table as a DataFrame with attrs["units"] (each
+    column's unit in the table's units, SI or CGS as its line 2 says; the
+    size bins' columns "1") and attrs["schema_version"], or without pandas a
+    dict of numpy arrays."""
     path = pathlib.Path(path)
     if path.suffix == ".json":
-        return _read_json(path)
-    return _read_csv(path)
+        table = _read_json(path)
+        if table.get("schema_version", 5) < 5:
+            table["rows"] = [renamed_columns(r) for r in table.get("rows", [])]
+            for c in table.get("columns", []):
+                c["name"] = TABLE_COLUMNS_BEFORE_5.get(c["name"], c["name"])
+        return table
+    with open(path) as f:
+        first, second = f.readline(), f.readline()
+    version = re.search(r"schema_version=(\d+)", first)
+    units = re.search(r" units=(SI|CGS)\b", second)
+    table = _read_csv(path)
+    renamed = {old: new for old, new in TABLE_COLUMNS_BEFORE_5.items() if old in table}
+    if _pandas is None:
+        return {renamed.get(k, k): v for k, v in table.items()}
+    table = table.rename(columns=renamed)
+    unit_of = {c["name"]: c["unit"] for c in json.loads(_dustsim.table_columns("cgs" if units and
+                                                                               units.group(1) == "CGS" else "si"))}
+    table.attrs["units"] = {name: unit_of.get(name, "1" if name.startswith("mass_fraction_") else None)
+                            for name in table.columns}
+    table.attrs["schema_version"] = int(version.group(1)) if version else None
+    return table

@@ -17,7 +17,7 @@
 namespace dustsim {
 
 // Versions the columns and their definitions (docs/tables.md, "Versions").
-inline constexpr int kOutcomeTableSchemaVersion = 4;
+inline constexpr int kOutcomeTableSchemaVersion = 5;
 
 // What a row's two partners are. Rows with equal partners and speed share
 // one average over b.

@@ -46,8 +46,8 @@ void add_mean_stdev(std::vector<Column>& cols, const std::string& name, const st
 const std::vector<Column>& columns() {
   static const std::vector<Column> cols = [] {
     std::vector<Column> c = {
-        {"n_a", "grains", "grains of cluster a", [](const OutcomeRow& r) { return json(r.partners.n_a); }},
-        {"n_b", "grains", "grains of cluster b", [](const OutcomeRow& r) { return json(r.partners.n_b); }},
+        {"grains", "grains", "collision.grains, cluster a's grains", [](const OutcomeRow& r) { return json(r.partners.n_a); }},
+        {"grains_b", "grains", "collision.grains_b, cluster b's grains", [](const OutcomeRow& r) { return json(r.partners.n_b); }},
         {"mass_ratio", "1", "smaller partner's mass over the larger's",
          [](const OutcomeRow& r) { return json(r.partners.mass_ratio()); }},
         {"cluster_kind", "", "collision.cluster_kind; a/b: cluster a's and b's where collision.cluster_kind_b differs",
@@ -57,11 +57,11 @@ const std::vector<Column>& columns() {
          [](const OutcomeRow& r) { return json(r.partners.filling_factor); }},
         {"conditions", "", "the study's other varied keys, key=value joined by ';'",
          [](const OutcomeRow& r) { return json(r.partners.conditions); }},
-        {"v", "m/s", "relative speed", [](const OutcomeRow& r) { return json(r.v); }},
-        {"averaged_over_b", "", "true: the area-weighted average over b_values",
+        {"speed", "m/s", "collision.speed, the relative speed", [](const OutcomeRow& r) { return json(r.v); }},
+        {"averaged_over_b", "", "true: the area-weighted average over impact_parameter_values",
          [](const OutcomeRow& r) { return json(!r.b.has_value()); }},
-        {"b_over_R", "1", "impact parameter b/R (empty on averages)", [](const OutcomeRow& r) { return optional(r.b); }},
-        {"b_values", "1", "the b/R behind the row", [](const OutcomeRow& r) { return json(r.b_values); }},
+        {"impact_parameter", "1", "collision.impact_parameter, b/R (empty on averages)", [](const OutcomeRow& r) { return optional(r.b); }},
+        {"impact_parameter_values", "1", "the b/R behind the row", [](const OutcomeRow& r) { return json(r.b_values); }},
         {"impact_offset", "m", "impact parameter b, mean over runs (empty on averages)",
          [](const OutcomeRow& r) { return optional(r.impact_offset); }},
         {"runs", "", "runs (seeds) behind the row", [](const OutcomeRow& r) { return json(r.runs); }},
@@ -120,14 +120,14 @@ const std::vector<Column>& columns() {
                    &OutcomeRow::second_filling_factor, with_second);
     add_mean_stdev(c, "second_radius", "m", "the second-largest fragment's bounding radius",
                    &OutcomeRow::second_radius, with_second);
-    add_mean_stdev(c, "impact_energy", "J", "E_imp = (1/2) mu v^2, mu = m_0 n_a n_b / (n_a + n_b)",
+    add_mean_stdev(c, "impact_energy", "J", "E_imp = (1/2) mu v^2, mu = m_0 N_a N_b / (N_a + N_b), N_a = grains, N_b = grains_b",
                    &OutcomeRow::impact_energy);
     add_mean_stdev(c, "impact_energy_per_rolling", "1",
-                   "E_imp / (N E_roll), N = n_a + n_b, E_roll = 6 pi^2 gamma R_red xi of the run's material",
+                   "E_imp / (N E_roll), N = N_a + N_b, E_roll = 6 pi^2 gamma R_red xi of the run's material",
                    &OutcomeRow::impact_energy_per_rolling);
     c.push_back({"break_energy", "J", "E_break = (m/4) v_frag^2 of the dimer of the runs' material and law",
                  [](const OutcomeRow& r) { return r.has_break_energy ? json(r.break_energy) : json(nullptr); }});
-    add_mean_stdev(c, "impact_energy_per_breaking", "1", "E_imp / (N E_break), N = n_a + n_b",
+    add_mean_stdev(c, "impact_energy_per_breaking", "1", "E_imp / (N E_break), N = N_a + N_b",
                    &OutcomeRow::impact_energy_per_breaking, with_break_energy);
     return c;
   }();
@@ -233,15 +233,21 @@ std::string outcome_table_csv(const OutcomeTable& table, TableUnits units) {
   return text;
 }
 
-json outcome_table_json(const OutcomeTable& table, TableUnits units) {
-  json bins = json::array(), cols = json::array(), rows = json::array();
-  for (std::size_t k = 0; k < table.bins.count(); ++k) bins.push_back({{"low", table.bins.low[k]}, {"high", table.bins.high[k]}});
+json outcome_table_columns(TableUnits units) {
+  json cols = json::array();
   for (const Column& c : columns())
     cols.push_back({{"name", c.name}, {"unit", unit_in(c.unit, units).unit}, {"definition", c.definition}});
   cols.push_back({{"name", "mass_fraction"}, {"unit", "1"},
                   {"definition", "mean over runs of the fraction of M in fragments of each size bin"}});
   cols.push_back({{"name", "mass_fraction_rest"}, {"unit", "1"},
                   {"definition", "the same without the two largest fragments"}});
+  return cols;
+}
+
+json outcome_table_json(const OutcomeTable& table, TableUnits units) {
+  json bins = json::array(), rows = json::array();
+  for (std::size_t k = 0; k < table.bins.count(); ++k) bins.push_back({{"low", table.bins.low[k]}, {"high", table.bins.high[k]}});
+  const json cols = outcome_table_columns(units);
   for (const OutcomeRow& r : table.rows) {
     json row = json::object();
     for (const Column& c : columns()) row[c.name] = scaled(c.value(r), unit_in(c.unit, units).factor);

@@ -39,7 +39,7 @@ check(importlib.metadata.version("dustsim") == dustsim.__version__,
       f"importlib.metadata.version: {importlib.metadata.version('dustsim')}")
 check(os.path.samefile(dustsim.executable(), os.path.join(prefix, "bin", "dustsim")),
       f"executable() is the installed program ({dustsim.executable()})")
-a, b = dustsim.grow(n=60, phi=0.15, seed=1), dustsim.grow(n=60, phi=0.15, seed=2)
+a, b = dustsim.grow(grains=60, filling_factor=0.15, seed=1), dustsim.grow(grains=60, filling_factor=0.15, seed=2)
 check(a["positions"].shape == (60, 3), "grow: two clusters as arrays")
 with warnings.catch_warnings():
     warnings.simplefilter("ignore", dustsim.UnsettledWarning)
@@ -50,17 +50,17 @@ check(r["steps"] == 2000 and r["grains"] == 120 and os.path.exists("run/results.
 summary = dustsim.sweep("study.toml", out="study", parallel=2)
 check(summary["failed"] == 0 and summary["ran"] == summary["jobs"], f"sweep: {summary}")
 table = dustsim.table("study")
-check(table["schema_version"] == 4 and table["runs"] == summary["jobs"], "table: the study's outcome table")
+check(table["schema_version"] == 5 and table["runs"] == summary["jobs"], "table: the study's outcome table")
 # The interpolating reader on it: at a sampled point the row's value, between
 # two speeds in log v, and no extrapolation.
-row = [r for r in table["rows"] if r["v"] == 5.0 and r["b_over_R"] == 0.0][0]
-check(dustsim.outcome_at(table, "m1_fraction_mean", v=5.0, b=0.0) == row["m1_fraction_mean"],
+row = [r for r in table["rows"] if r["speed"] == 5.0 and r["impact_parameter"] == 0.0][0]
+check(dustsim.outcome_at(table, "m1_fraction_mean", speed=5.0, impact_parameter=0.0) == row["m1_fraction_mean"],
       "outcome_at: a sampled point gives its row's value")
-mid = dustsim.outcome_at(table, "m1_fraction_mean", v=(5.0 * 40.0) ** 0.5)
-ends = [r["m1_fraction_mean"] for r in table["rows"] if r["averaged_over_b"] and r["v"] in (5.0, 40.0)]
+mid = dustsim.outcome_at(table, "m1_fraction_mean", speed=(5.0 * 40.0) ** 0.5)
+ends = [r["m1_fraction_mean"] for r in table["rows"] if r["averaged_over_b"] and r["speed"] in (5.0, 40.0)]
 check(abs(mid - sum(ends) / 2) < 1e-12, f"outcome_at: the geometric mean speed gives the mean of its ends ({mid})")
 try:
-    dustsim.outcome_at(table, "m1_fraction_mean", v=80.0)
+    dustsim.outcome_at(table, "m1_fraction_mean", speed=80.0)
     check(False, "outcome_at beyond the sampled speeds raises")
 except ValueError as e:
     check("does not extrapolate" in str(e), f"outcome_at refuses to extrapolate ({e})")

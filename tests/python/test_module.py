@@ -62,7 +62,7 @@ def test_material():
 
 
 def test_grow():
-    c = dustsim.grow(n=300, phi=0.2, seed=3)
+    c = dustsim.grow(grains=300, filling_factor=0.2, seed=3)
     ref = json.loads(cli("grow", "--n", "300", "--phi", "0.2", "--seed", "3", "--json").stdout)
     check(c["positions"].shape == (300, 3) and c["radii"].shape == (300,), "grow: (n, 3) positions, (n) radii")
     check(c["filling_factor"] == ref["filling_factor"] and c["contacts"] == ref["contacts"],
@@ -172,7 +172,7 @@ def test_collide_and_load():
 
 
 def test_write_grains_and_clusters():
-    a, b = dustsim.grow(n=100, phi=0.15, seed=1), dustsim.grow(n=100, phi=0.15, seed=2)
+    a, b = dustsim.grow(grains=100, filling_factor=0.15, seed=1), dustsim.grow(grains=100, filling_factor=0.15, seed=2)
     dustsim.write_grains(WORK / "a.grains", a)
     back = dustsim.read_grains(WORK / "a.grains")
     check(np.array_equal(back["position"], a["positions"]) and np.array_equal(back["radius"], a["radii"])
@@ -225,7 +225,7 @@ def test_grow_interrupt():
             "before = signal.getsignal(signal.SIGINT)\n"
             "print('growing', flush=True)\n"
             "try:\n"
-            "    dustsim.grow(n=3000000)\n"
+            "    dustsim.grow(grains=3000000)\n"
             "except KeyboardInterrupt as e:\n"
             "    print('interrupted:', e, signal.getsignal(signal.SIGINT) is before, flush=True)\n")
     child = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
@@ -239,6 +239,30 @@ def test_grow_interrupt():
     took = time.monotonic() - sent
     check(child.returncode == 0 and "interrupted: interrupted by signal 2 while growing a cluster True" in out
           and took < 5.0, f"grow() stops on Ctrl-C in {took:.1f} s with KeyboardInterrupt ({out!r} {err[-200:]!r})")
+
+
+def test_collide_growth_interrupt():
+    """Ctrl-C while collide() grows its clusters, before the first step:
+    KeyboardInterrupt within a few seconds, nothing left in the temporary
+    run folder, Python's own SIGINT handler back afterwards."""
+    code = ("import os, signal, tempfile, dustsim\n"
+            "before = signal.getsignal(signal.SIGINT)\n"
+            "out = os.path.join(tempfile.mkdtemp(), 'run')\n"
+            "print('growing', flush=True)\n"
+            "try:\n"
+            "    dustsim.collide({'collision': {'grains': 3000000, 'boundary': 'open'}}, out=out)\n"
+            "except KeyboardInterrupt as e:\n"
+            "    print('interrupted:', e, signal.getsignal(signal.SIGINT) is before, flush=True)\n")
+    child = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    child.stdout.readline()
+    time.sleep(1.0)
+    child.send_signal(signal.SIGINT)
+    sent = time.monotonic()
+    out, err = child.communicate(timeout=60)
+    took = time.monotonic() - sent
+    check(child.returncode == 0 and "interrupted: interrupted by signal 2 while growing a cluster True" in out
+          and took < 5.0,
+          f"collide() stops on Ctrl-C during growth in {took:.1f} s with KeyboardInterrupt ({out!r} {err[-200:]!r})")
 
 
 def test_interrupt_and_resume():
@@ -353,7 +377,7 @@ def test_read_table():
         check(made.returncode == 0, f"dustsim table --format {fmt} ({made.stderr.strip()})")
     csv_table = dustsim.read_table(WORK / "table.csv")
     json_table = dustsim.read_table(WORK / "table.json")
-    check(json_table["schema"] == "dustsim-outcome-table" and json_table["schema_version"] == 4,
+    check(json_table["schema"] == "dustsim-outcome-table" and json_table["schema_version"] == 5,
           "read_table(json): the schema and its version")
     runs = dustsim.load_study(study)
     rows = json_table["rows"]
@@ -361,15 +385,34 @@ def test_read_table():
     check(len(per_b) == 4 and len(rows) == 6, f"one row per (v, b) and one per v averaged over b ({len(rows)} rows)")
     speeds, bs, outcomes, n1s = (list(runs[k]) for k in ("speed", "impact_parameter", "outcome", "n1"))
     for r in per_b:
-        mine = [i for i in range(len(speeds)) if speeds[i] == r["v"] and bs[i] == r["b_over_R"]]
+        mine = [i for i in range(len(speeds)) if speeds[i] == r["speed"] and bs[i] == r["impact_parameter"]]
         sticking = sum(outcomes[i] == "sticking" for i in mine) / len(mine)
         m1 = float(np.mean([n1s[i] / 300 for i in mine]))
         check(r["runs"] == len(mine) == 2 and abs(r["sticking_probability"] - sticking) < 1e-12 and
               abs(r["m1_fraction_mean"] - m1) < 1e-9,
-              f"table row v = {r['v']:g}, b = {r['b_over_R']:g}: runs, sticking probability, N1/2N of its runs")
+              f"table row speed = {r['speed']:g}, b = {r['impact_parameter']:g}: runs, sticking probability, "
+              f"N1/2N of its runs")
     check(csv_table["averaged_over_b"].dtype == bool and csv_table["runs"].dtype == np.int64
-          and csv_table["b_over_R"].dtype == np.float64 and csv_table["b_over_R"].isna().sum() > 0,
-          "read_table(csv): bools, ints, and NaN for an empty cell (b_over_R on averages)")
+          and csv_table["impact_parameter"].dtype == np.float64 and csv_table["impact_parameter"].isna().sum() > 0,
+          "read_table(csv): bools, ints, and NaN for an empty cell (impact_parameter on averages)")
+    units = csv_table.attrs["units"]
+    check(units["speed"] == "m/s" and units["impact_energy_mean"] == "J" and units["mass_fraction_1_1"] == "1"
+          and units["grains"] == "grains" and csv_table.attrs["schema_version"] == 5,
+          f"read_table(csv): the columns' units in attrs ({ {k: units[k] for k in list(units)[:8]} })")
+    made = cli("table", str(study), "--units", "cgs", "--out", str(WORK / "table-cgs.csv"))
+    cgs = dustsim.read_table(WORK / "table-cgs.csv")
+    check(made.returncode == 0 and cgs.attrs["units"]["speed"] == "cm/s"
+          and np.allclose(cgs["speed"], 100 * csv_table["speed"]), "read_table(csv): a CGS table's units")
+    # A table of schema 4: the old header, read under today's names.
+    lines = (WORK / "table.csv").read_text().splitlines()
+    old_names = {new: old for old, new in dustsim.names.TABLE_COLUMNS_BEFORE_5.items()}
+    lines[0] = lines[0].replace("schema_version=5", "schema_version=4")
+    lines[2] = ",".join(old_names.get(c, c) for c in lines[2].split(","))
+    (WORK / "table-v4.csv").write_text("\n".join(lines) + "\n")
+    v4 = dustsim.read_table(WORK / "table-v4.csv")
+    check("v" in lines[2].split(",") and list(v4.columns) == list(csv_table.columns)
+          and v4["speed"].equals(csv_table["speed"]) and v4.attrs["schema_version"] == 4,
+          "read_table: a schema-4 CSV table under today's names")
     column = list(csv_table["sticking_probability"])
     check(np.allclose(column, [r["sticking_probability"] for r in rows], rtol=1e-9),
           "read_table(csv): the same column as the JSON table")
@@ -389,7 +432,7 @@ def test_examples():
 
 
 for test in (test_material, test_grow, test_errors, test_collide_and_load, test_write_grains_and_clusters,
-             test_gil_released, test_grow_interrupt,
+             test_gil_released, test_grow_interrupt, test_collide_growth_interrupt,
              test_interrupt_and_resume, test_run_folder, test_load_study, test_read_table, test_examples):
     print(f"-- {test.__name__}")
     test()

@@ -23,7 +23,7 @@ import os
 import statistics
 import sys
 
-SCHEMA_VERSION = 4
+SCHEMA_VERSION = 5
 SCHEMA_LINE = f"# dustsim-outcome-table schema_version={SCHEMA_VERSION} (docs/tables.md)"
 LARGE_FRAGMENT = 10  # fragments above this size are listed in large_fragments
 
@@ -252,7 +252,7 @@ def read_csv(path):
         fail(f"CSV line 2 is {lines[1]!r}")
     rows = list(csv.DictReader(lines[2:]))
     header = lines[2].split(",")
-    for name in ["n_a", "n_b", "mass_ratio", "v", "b_over_R", "runs", "sticking_probability", "settled_fraction",
+    for name in ["grains", "grains_b", "mass_ratio", "speed", "impact_parameter", "runs", "sticking_probability", "settled_fraction",
                  "all_settled", "m1_fraction_mean",
                  "m1_fraction_std", "m2_fraction_mean", "largest_over_larger_mean", "growth_efficiency_mean",
                  "tau", "tau_err", "remnant_filling_factor_mean", "remnant_radius_mean", "transfer_mass_mean",
@@ -300,7 +300,7 @@ def main():
     by_key = {}
     for crow, jrow in zip(csv_rows, json_rows):
         for name in header:
-            if name.startswith("mass_fraction_") or name == "b_values":
+            if name.startswith("mass_fraction_") or name == "impact_parameter_values":
                 continue
             close_or_equal = csv_value(crow[name]), jrow[name]
             a, b = close_or_equal
@@ -308,9 +308,9 @@ def main():
                 close(a, b, f"CSV and JSON {name}", rel=1e-9)
             elif a != b and not (a is None and b == "") and not (a == "" and b is None):
                 fail(f"CSV {name} = {a!r}, JSON {b!r}")
-        key = (jrow["n_a"], jrow["n_b"], jrow["cluster_kind"], jrow["material"], jrow["filling_factor_target"],
-               jrow["v"])
-        by_key[(key, jrow["b_over_R"])] = jrow
+        key = (jrow["grains"], jrow["grains_b"], jrow["cluster_kind"], jrow["material"], jrow["filling_factor_target"],
+               jrow["speed"])
+        by_key[(key, jrow["impact_parameter"])] = jrow
         for k, f in enumerate(jrow["mass_fraction"]):
             close(float(crow[f"mass_fraction_{bins[k][0]}_{bins[k][1]}"]), f, "CSV and JSON mass_fraction", rel=1e-9)
         for k, f in enumerate(jrow["mass_fraction_rest"]):

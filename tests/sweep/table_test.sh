@@ -28,7 +28,7 @@ study="$work/phase-diagram-quick"
 "$dustsim" table "$study" --format json --out "$work/table.json" > "$work/table-json.log"
 grep -q "outcome table of 24 finished jobs (of 24): 16 rows" "$work/table-csv.log" \
   || fail "unexpected summary: $(cat "$work/table-csv.log")"
-[ "$(head -n 1 "$work/table.csv")" = "# dustsim-outcome-table schema_version=4 (docs/tables.md)" ] \
+[ "$(head -n 1 "$work/table.csv")" = "# dustsim-outcome-table schema_version=5 (docs/tables.md)" ] \
   || fail "CSV schema line: $(head -n 1 "$work/table.csv")"
 "$python" "$src/tests/sweep/check_outcome_table.py" "$study" "$work/table.csv" "$work/table.json" \
   "$study/report/tau.csv"

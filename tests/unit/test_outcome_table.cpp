@@ -438,8 +438,8 @@ TEST(OutcomeTableWriter, CgsScalesTheDimensionalColumnsAndNamesTheirUnits) {
   };
   for (const auto& [name, unit, factor] :
        {std::tuple{"total_mass", "g", 1e3}, {"radius_a", "cm", 1e2}, {"remnant_radius_mean", "cm", 1e2},
-        {"impact_energy_mean", "erg", 1e7}, {"v", "cm/s", 1e2}, {"transfer_mass_mean", "g", 1e3},
-        {"sticking_probability", "1", 1.0}, {"impact_energy_per_rolling_mean", "1", 1.0}, {"n_a", "grains", 1.0}}) {
+        {"impact_energy_mean", "erg", 1e7}, {"speed", "cm/s", 1e2}, {"transfer_mass_mean", "g", 1e3},
+        {"sticking_probability", "1", 1.0}, {"impact_energy_per_rolling_mean", "1", 1.0}, {"grains", "grains", 1.0}}) {
     EXPECT_EQ(unit_of(cgs, name), unit) << name;
     EXPECT_NEAR(cgs["rows"][0][name].get<double>(), factor * si["rows"][0][name].get<double>(),
                 1e-12 * factor * std::fabs(si["rows"][0][name].get<double>()))
@@ -458,10 +458,10 @@ TEST(OutcomeTableWriter, CsvStartsWithTheSchemaVersionAndHasOneCellPerColumn) {
   std::getline(csv, schema);
   std::getline(csv, study);
   std::getline(csv, header);
-  EXPECT_EQ(schema, "# dustsim-outcome-table schema_version=4 (docs/tables.md)");
+  EXPECT_EQ(schema, "# dustsim-outcome-table schema_version=5 (docs/tables.md)");
   EXPECT_EQ(study.rfind("# study=synthetic runs=3 jobs=3 dustsim=", 0), 0u) << study;
   const std::vector<std::string> columns = split(header, ',');
-  EXPECT_EQ(columns.front(), "n_a");
+  EXPECT_EQ(columns.front(), "grains");
   EXPECT_EQ(columns.back(), "mass_fraction_rest_128_255");
   EXPECT_NE(std::find(columns.begin(), columns.end(), "mass_fraction_128_255"), columns.end());
   std::size_t rows = 0;
@@ -473,7 +473,7 @@ TEST(OutcomeTableWriter, CsvStartsWithTheSchemaVersionAndHasOneCellPerColumn) {
     };
     EXPECT_EQ(at("runs"), "3");
     EXPECT_EQ(at("averaged_over_b"), rows == 0 ? "false" : "true");
-    EXPECT_EQ(at("b_over_R"), rows == 0 ? "0" : "");
+    EXPECT_EQ(at("impact_parameter"), rows == 0 ? "0" : "");
     EXPECT_NEAR(std::stod(at("sticking_probability")), 2.0 / 3.0, 1e-9);
     ++rows;
   }
@@ -492,8 +492,8 @@ TEST(OutcomeTableWriter, JsonCarriesTheSchemaUnitsBinsAndRows) {
     if (c["name"] == "transfer_mass_mean") has_unit = c["unit"] == "kg";
   EXPECT_TRUE(has_unit);
   ASSERT_EQ(j["rows"].size(), 2u);
-  EXPECT_EQ(j["rows"][0]["b_over_R"], 0.0);
-  EXPECT_TRUE(j["rows"][1]["b_over_R"].is_null());
+  EXPECT_EQ(j["rows"][0]["impact_parameter"], 0.0);
+  EXPECT_TRUE(j["rows"][1]["impact_parameter"].is_null());
   EXPECT_EQ(j["rows"][0]["mass_fraction"].size(), 8u);
   EXPECT_NEAR(j["rows"][0]["m1_fraction_mean"].get<double>(), 1.4 / 3.0, 1e-12);
 }
