@@ -1,18 +1,28 @@
 #!/usr/bin/env bash
-# `cmake --install` into a temporary prefix, then, from an unrelated folder
-# and with nothing of the repository on the path: the installed package
-# imports, knows its version from its metadata, runs the installed program,
-# grows two clusters as arrays and collides them, runs a tiny study and builds its outcome
+# Both install routes (docs/python.md, "Getting it"), each checked the same
+# way: `cmake --install` into a temporary prefix, and the wheel of
+# pyproject.toml (python3 -m build --no-isolation, from this build folder)
+# installed by python3 -m installer under a temporary root, where it lands
+# in usr/local/<python dir>, the folder `cmake --install` uses with its
+# default prefix /usr/local. Then, from an unrelated folder and with nothing
+# of the repository on the path: the installed package imports, knows its
+# version from its metadata, runs the installed program, grows two clusters
+# as arrays and collides them, runs a tiny study and builds its outcome
 # table; the installed examples' table script runs against it.
 # Usage: install_test.sh BUILD_DIR PYTHON_DIR_IN_PREFIX SOURCE_DIR WORK_DIR
 set -euo pipefail
-build=$1 python_dir=$2 source=$3 work=$4
+build=$(cd "$1" && pwd) python_dir=$2 source=$3 work=$4
 rm -rf "$work"
-mkdir -p "$work/prefix" "$work/elsewhere"
-cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
-prefix=$work/prefix
+mkdir -p "$work"
+
+# Checks the package and program installed under prefix $1.
+check_prefix() {
+prefix=$1
+echo "== the package and program under $prefix"
+rm -rf "$work/elsewhere"
+mkdir -p "$work/elsewhere"
 [ -x "$prefix/bin/dustsim" ] || { echo "FAIL: no $prefix/bin/dustsim"; exit 1; }
-for f in __init__.py interpolate.py programs.py progress.py runs.py _paths.py py.typed _dustsim.pyi; do
+for f in __init__.py interpolate.py names.py programs.py progress.py runs.py _paths.py py.typed _dustsim.pyi; do
   [ -e "$prefix/$python_dir/dustsim/$f" ] || { echo "FAIL: $f not installed"; exit 1; }
 done
 cp "$source/tests/sweep/tiny-study.toml" "$work/elsewhere/study.toml"
@@ -74,4 +84,21 @@ PY
 env -i HOME="${HOME:-/tmp}" PATH=/usr/bin:/bin PYTHONPATH="$prefix/$python_dir" MPLBACKEND=Agg \
   /usr/bin/python3 sticking_table.py study --png sticking.png > sticking.log
 [ -s sticking.png ] || { echo "FAIL: sticking_table.py wrote no plot: $(cat sticking.log)"; exit 1; }
-echo "install test passed"
+cd "$work"
+}
+
+# Route 1: cmake --install.
+cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
+check_prefix "$work/prefix"
+
+# Route 2: the wheel, built from this build folder, installed under a root.
+(cd "$source" && DUSTSIM_CMAKE_BUILD_DIR="$build" /usr/bin/python3 -m build --no-isolation --wheel \
+  --outdir "$work/dist" > "$work/wheel.log" 2>&1) || { echo "FAIL: the wheel: $(tail -n 20 "$work/wheel.log")"; exit 1; }
+/usr/bin/python3 -m installer --destdir "$work/root" "$work"/dist/dustsim-*.whl
+[ -d "$work/root/usr/local/$python_dir/dustsim" ] ||
+  { echo "FAIL: the wheel's package is not in usr/local/$python_dir: $(cd "$work/root" && find . -name __init__.py)"; exit 1; }
+diff <(cd "$work/prefix/$python_dir/dustsim" && find . -type f | grep -v __pycache__ | sort) \
+     <(cd "$work/root/usr/local/$python_dir/dustsim" && find . -type f | grep -v __pycache__ | sort) ||
+  { echo "FAIL: the two routes install different package files"; exit 1; }
+check_prefix "$work/root/usr/local"
+echo "install test passed: cmake --install and the wheel"
