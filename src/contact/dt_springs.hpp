@@ -97,8 +97,7 @@ inline Displacements displacements(const State& s, const Vec3& normal, double ra
 // in w dt, then normalised.
 inline Vec3 turned(const Vec3& pointer, const Vec3& spin, double dt) {
   const Vec3 wn = cross(spin, pointer);
-  const Vec3 n = pointer + dt * wn + (0.5 * dt * dt) * cross(spin, wn);
-  return n / norm(n);
+  return unit(pointer + dt * wn + (0.5 * dt * dt) * cross(spin, wn));
 }
 
 // Advances the history over dt [s]: pointers turned with the grains, the twist
@@ -116,13 +115,12 @@ struct Dissipated {
 
 // Moves pointer n by -alpha c / r and renormalises; alpha = 1 / (1 - (n . c)^2 / |c|^2)
 // compensates for the part of the move that the renormalisation takes back
-// (Wada et al. 2007, appendix).
+// (Wada et al. 2007, appendix). alpha / r is taken as |c|^2 / (r (|c|^2 - (n . c)^2)):
+// one division, not three.
 inline Vec3 moved(const Vec3& n, const Vec3& c, double r) {
   const double cc = norm2(c);
   const double nc = dot(n, c);
-  const double alpha = 1.0 / (1.0 - nc * nc / cc);
-  const Vec3 m = n - (alpha / r) * c;
-  return m / norm(m);
+  return unit(n - (cc / (r * (cc - nc * nc))) * c);
 }
 
 // Yields the springs stretched past their critical displacements (sliding

@@ -48,7 +48,7 @@ struct Scales {
 
 // delta(a) [m]: the overlap at which the contact has radius a [m].
 inline double overlap(double contact_radius, const Scales& s) {
-  const double x = contact_radius / s.equilibrium_radius;
+  const double x = contact_radius * (1.0 / s.equilibrium_radius);
   return s.overlap_scale * (x * x - 2.0 / 3.0 * std::sqrt(x));
 }
 
@@ -63,10 +63,13 @@ inline double overlap(double contact_radius, const Scales& s) {
 // exactly at d = -1/48^(1/3), the break (delta = -delta_c), where the branch
 // turns (q'(y) = 0): the discriminant is floored at 0 and q' at 0.05 (near the
 // break the closed form needs no correction and the step stays ~1e-16).
-// Branch-free and without library calls (cube_root), for the kernel's vector lanes.
+// Branch-free and without library calls (cube_root), for the kernel's vector
+// lanes; divisions by a pair's scales are written as products with their
+// inverses, which the compiler takes out of a loop over like pairs (here and
+// in force and energy: on vector lanes a division costs several products).
 inline double contact_radius(double overlap, const Scales& s) {
-  const double d = overlap / s.overlap_scale;
-  const double root = std::sqrt(std::max(1.0 / 1296.0 + d * d * d / 27.0, 0.0));
+  const double d = overlap * (1.0 / s.overlap_scale);
+  const double root = std::sqrt(std::max(1.0 / 1296.0 + d * d * d * (1.0 / 27.0), 0.0));
   const double a = cube_root(1.0 / 36.0 + root);  // >= 1/36: a normal double
   const double m = a - d / (3.0 * a);
   const double sm = std::sqrt(2.0 * m);
@@ -78,15 +81,16 @@ inline double contact_radius(double overlap, const Scales& s) {
 
 // F(a) = 4 F_c ((a/a0)^3 - (a/a0)^(3/2)) [N], repulsive positive.
 inline double force(double contact_radius, const Scales& s) {
-  const double x = contact_radius / s.equilibrium_radius;
+  const double x = contact_radius * (1.0 / s.equilibrium_radius);
   return 4.0 * s.pull_off_force * (x * x * x - x * std::sqrt(x));
 }
 
 // U(a) [J] relative to separated grains (the integral of F d(delta), above).
 inline double energy(double contact_radius, const Scales& s) {
-  const double x = contact_radius / s.equilibrium_radius;
+  const double x = contact_radius * (1.0 / s.equilibrium_radius);
   const double x2 = x * x;
-  return 4.0 * s.pull_off_force * s.overlap_scale * (0.4 * x2 * x2 * x - 2.0 / 3.0 * x2 * x * std::sqrt(x) + x2 / 6.0);
+  return 4.0 * s.pull_off_force * s.overlap_scale *
+         (0.4 * x2 * x2 * x - 2.0 / 3.0 * x2 * x * std::sqrt(x) + x2 * (1.0 / 6.0));
 }
 
 // The contact radius at which a contact forms (touching, delta = 0):

@@ -30,6 +30,9 @@ constexpr Vec3 cross(const Vec3& a, const Vec3& b) {
 }
 constexpr double norm2(const Vec3& a) { return dot(a, a); }
 inline double norm(const Vec3& a) { return std::sqrt(norm2(a)); }
+// a / |a| with one division and three products (a / norm(a) divides three
+// times; on vector lanes a division costs several products).
+inline Vec3 unit(const Vec3& a) { return (1.0 / norm(a)) * a; }
 
 // a where `take_a`, else b, component by component (no branch: vector lanes
 // compute both and blend).

@@ -95,12 +95,12 @@ DescribedCluster grow_described_cluster(const Config& c) {
   j["seed"] = c.collision.seed;
   if (a.kind != ClusterKind::random) {
     j.update(aggregate_json(a, cl.particles, c.material.grain_radius));
-    if (a.kind == ClusterKind::compact) j["target_filling_factor"] = c.collision.filling_factor;
+    if (a.kind == ClusterKind::compact) j["filling_factor_target"] = c.collision.filling_factor;
     describe(cl, c, nullptr);
     return cl;
   }
   cl.cap = a.grown.max_probe_count;
-  j["target_filling_factor"] = c.collision.filling_factor;
+  j["filling_factor_target"] = c.collision.filling_factor;
   j["max_probe_count"] = cl.cap;
   // Every grain inside R about the growth origin: the largest |x - origin| + R_g.
   double extent = 0.0;
