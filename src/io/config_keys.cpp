@@ -120,7 +120,7 @@ void add_model_keys(std::vector<ConfigKey>& t) {
   t.push_back(text("model.contact", "", one_of({kRingl2012Law, kJkrSpringsLaw}),
                    "contact law: \"ringl2012\", the reference study's; \"jkr-dt\", JKR adhesion with Dominik & "
                    "Tielens / Wada et al. sliding, rolling and twisting springs (docs/model.md, \"The jkr-dt law\"; "
-                   "not yet for compact clusters or dustsim run)",
+                   "not yet for compact clusters)",
                    [](Config& c) -> std::string& { return c.model.contact; }));
   t.push_back(real("model.time_step", "dt", "s", above(0), time_step_help(),
                    [](Config& c) -> double& { return c.model.time_step; }));
