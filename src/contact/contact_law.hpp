@@ -18,6 +18,11 @@
 //     requires a skin beyond it for the pairs' largest R_red;
 //   - `time_step()`: the time step dt its rates are derived for
 //     (model.time_step), which the engine integrates with;
+//   - a law with state also: what a checkpoint keeps of a contact,
+//     `kStateValues` numbers (`write_state`, `read_state`), and `restored(g,
+//     state)`, the state read back completed at the checkpoint's geometry g
+//     (the engine's history record, engine/simulation.hpp HistoryEntry, holds
+//     the numbers, whatever the law);
 //   - a law with state also: `Lanes<B>`, its state for a block of B contacts
 //     as a structure of arrays (load, store, copy a lane), `pair_constants(R_red)`,
 //     and `evaluate_lane` / `work_lost_lane` on lane k without branches, so

@@ -187,6 +187,20 @@ class JkrSpringsModel {
   // spring's fall of energy since its last evaluation [J].
   Dissipation break_up(const ContactGeometry& g, const JkrSpringsContact& contact) const;
 
+  // A checkpoint's record of a contact (contact/contact_law.hpp): its
+  // springs, n_i (3), n_j (3) and phi, as kStateValues numbers, and the
+  // contact they give back (its energies left for `restored`).
+  static constexpr std::size_t kStateValues = 7;
+  static void write_state(const JkrSpringsContact& contact, double* values) {
+    const dominik_tielens::State& s = contact.springs;
+    const double v[kStateValues] = {s.pointer_i.x, s.pointer_i.y, s.pointer_i.z, s.pointer_j.x,
+                                    s.pointer_j.y, s.pointer_j.z, s.twist};
+    for (std::size_t k = 0; k < kStateValues; ++k) values[k] = v[k];
+  }
+  static JkrSpringsContact read_state(const double* v) {
+    return {dominik_tielens::State{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}, v[6]}, {}};
+  }
+
   // A contact read back from a checkpoint (its springs' state only) at
   // geometry g: its springs' energies computed from that state.
   JkrSpringsContact restored(const ContactGeometry& g, const JkrSpringsContact& contact) const;

@@ -1,5 +1,6 @@
 #include "engine/simulation.hpp"
 
+#include <fmt/format.h>
 #include <omp.h>
 
 #include <algorithm>
@@ -72,10 +73,18 @@ void Simulation::restore_history(const std::vector<HistoryEntry>& entries) {
   std::visit(
       [&](auto& run) {
         using Law = std::decay_t<decltype(run.law)>;
-        if constexpr (std::is_same_v<typename Law::PairState, JkrSpringsContact>) {
-          if (!run.history.place(entries).empty())
+        if constexpr (dustsim::keeps_pair_state<Law>) {
+          std::vector<PairEntry<typename Law::PairState>> states;
+          states.reserve(entries.size());
+          for (const HistoryEntry& e : entries) {
+            if (e.values.size() != Law::kStateValues)
+              throw InputError("checkpoint history", fmt::format("a contact of {} values", e.values.size()),
+                               fmt::format("the {} law keeps {} per contact", Law::kName, Law::kStateValues));
+            states.push_back({e.id_lo, e.id_hi, Law::read_state(e.values.data())});
+          }
+          if (!run.history.place(states).empty())
             throw std::invalid_argument("a formed contact of the checkpoint is not among the listed pairs");
-          // Each contact's spring energies from its state at the checkpoint's positions.
+          // Each contact's state completed at the checkpoint's positions.
           for (std::size_t k = 0; k < run.history.slots(); ++k) {
             if (!run.history.formed(k)) continue;
             const std::uint32_t i = run.history.grain_i(k), j = run.history.grain_j(k);
@@ -351,8 +360,15 @@ std::vector<HistoryEntry> Simulation::history_entries() const {
   return std::visit(
       [](const auto& run) -> std::vector<HistoryEntry> {
         using Law = std::decay_t<decltype(run.law)>;
-        if constexpr (std::is_same_v<typename Law::PairState, JkrSpringsContact>) return run.history.entries();
-        else return {};
+        std::vector<HistoryEntry> out;
+        if constexpr (dustsim::keeps_pair_state<Law>) {
+          for (const auto& e : run.history.entries()) {
+            HistoryEntry h{e.id_lo, e.id_hi, std::vector<double>(Law::kStateValues)};
+            Law::write_state(e.contact, h.values.data());
+            out.push_back(std::move(h));
+          }
+        }
+        return out;
       },
       run_);
 }

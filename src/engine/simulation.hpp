@@ -35,8 +35,13 @@ struct Energies {
 };
 
 
-// A formed contact of the jkr-dt law as a checkpoint keeps it (its ids, its springs).
-using HistoryEntry = PairEntry<JkrSpringsContact>;
+// A formed contact as a checkpoint keeps it, under any law with per-pair
+// state: its grains' ids, lower first, and the law's kStateValues numbers of
+// its state as that pair (lower id as i) sees it (Law::write_state).
+struct HistoryEntry {
+  std::uint32_t id_lo, id_hi;
+  std::vector<double> values;
+};
 
 class Simulation {
  public:

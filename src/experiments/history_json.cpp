@@ -1,6 +1,7 @@
 #include "experiments/history_json.hpp"
 
 #include <cmath>
+#include <cstdint>
 
 #include "core/error.hpp"
 
@@ -25,9 +26,9 @@ Dissipation dissipation_from_json(const nlohmann::json& j) {
 nlohmann::json history_to_json(const std::vector<HistoryEntry>& entries) {
   nlohmann::json out = nlohmann::json::array();
   for (const HistoryEntry& e : entries) {
-    const dominik_tielens::State& s = e.contact.springs;
-    out.push_back({e.id_lo, e.id_hi, s.pointer_i.x, s.pointer_i.y, s.pointer_i.z, s.pointer_j.x, s.pointer_j.y,
-                   s.pointer_j.z, s.twist});
+    nlohmann::json row = {e.id_lo, e.id_hi};
+    for (const double v : e.values) row.push_back(v);
+    out.push_back(std::move(row));
   }
   return out;
 }
@@ -37,16 +38,16 @@ std::vector<HistoryEntry> history_from_json(const nlohmann::json& j) {
   std::vector<HistoryEntry> out;
   out.reserve(j.size());
   for (const auto& row : j) {
-    if (!row.is_array() || row.size() != 9 || !row[0].is_number_unsigned() || !row[1].is_number_unsigned())
-      throw InputError("checkpoint history", row.dump(), "each contact is [id_lo, id_hi, 7 numbers]");
-    double v[7];
-    for (int k = 0; k < 7; ++k) {
-      if (!row[2 + k].is_number() || !std::isfinite(row[2 + k].get<double>()))
+    if (!row.is_array() || row.size() < 2 || !row[0].is_number_unsigned() || !row[1].is_number_unsigned() ||
+        row[0].get<std::uint64_t>() > UINT32_MAX || row[1].get<std::uint64_t>() > UINT32_MAX)
+      throw InputError("checkpoint history", row.dump(), "each contact is [id_lo, id_hi, the law's numbers]");
+    HistoryEntry e{row[0].get<std::uint32_t>(), row[1].get<std::uint32_t>(), {}};
+    for (std::size_t k = 2; k < row.size(); ++k) {
+      if (!row[k].is_number() || !std::isfinite(row[k].get<double>()))
         throw InputError("checkpoint history", row.dump(), "finite numbers");
-      v[k] = row[2 + k].get<double>();
+      e.values.push_back(row[k].get<double>());
     }
-    out.push_back({row[0].get<std::uint32_t>(), row[1].get<std::uint32_t>(),
-                   JkrSpringsContact{dominik_tielens::State{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}, v[6]}, {}}});  // energies: restore()
+    out.push_back(std::move(e));
   }
   return out;
 }

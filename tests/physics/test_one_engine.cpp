@@ -10,7 +10,9 @@
 #include "contact/contact_laws.hpp"
 #include "contact/derived_constants.hpp"
 #include "engine/force_schedule.hpp"
+#include "core/error.hpp"
 #include "engine/simulation.hpp"
+#include "experiments/history_json.hpp"
 
 namespace dustsim {
 namespace {
@@ -82,6 +84,50 @@ TEST(OneEngine, BothLawsGiveTheSameBitsOnAnyThreadCount) {
         EXPECT_EQ(one.history_entries().size(), many.history_entries().size()) << threads;
       }
     }
+}
+
+// The engine's checkpoint record of the pairs' state is the law's, whatever
+// the law: each formed contact's ids and Law::kStateValues numbers
+// (jkr-dt's 7: two pointers and the twist), through the checkpoint's JSON
+// and a Restart back to a run that goes on bit for bit as the uninterrupted
+// one; a record of another width is refused naming the checkpoint history,
+// and a law without state takes none.
+TEST(OneEngine, TheHistoryRecordIsTheLawsAndRestartsBitForBit) {
+  const Material m = silica();
+  const ModelSettings s = settings_for(kJkrSpringsLaw);
+  SimulationSettings ss;
+  ss.skin = 0.002 * m.grain_radius;
+  ss.threads = 2;
+  const Vec3 centre{kBox / 2, kBox / 2, kBox / 2};
+  Simulation whole(block(m, s, centre), Box{kBox, true}, make_contact_law(m, s), ss);
+  whole.run(150);
+  const std::vector<HistoryEntry> record = history_from_json(history_to_json(whole.history_entries()));
+  ASSERT_GT(record.size(), 3000u);
+  for (const HistoryEntry& e : record) ASSERT_EQ(e.values.size(), JkrSpringsModel::kStateValues);
+  const Simulation::Restart restart{whole.steps(), whole.neighbors().reference_positions(), record,
+                                    whole.dissipated(), whole.neighbors().builds()};
+  Simulation resumed(whole.particles(), Box{kBox, true}, make_contact_law(m, s), ss, restart);
+  EXPECT_EQ(resumed.contact_count(), whole.contact_count());
+  whole.run(150);
+  resumed.run(150);
+  EXPECT_EQ(resumed.particles().position, whole.particles().position);
+  EXPECT_EQ(resumed.particles().velocity, whole.particles().velocity);
+  EXPECT_EQ(resumed.particles().spin, whole.particles().spin);
+  EXPECT_EQ(resumed.contact_count(), whole.contact_count());
+
+  Simulation::Restart narrow = restart;
+  narrow.history[0].values.pop_back();
+  try {
+    Simulation bad(whole.particles(), Box{kBox, true}, make_contact_law(m, s), ss, narrow);
+    ADD_FAILURE() << "a record of 6 numbers was taken";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("checkpoint history"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("keeps 7 per contact"), std::string::npos) << e.what();
+  }
+  const ModelSettings reference = settings_for(kRingl2012Law);
+  EXPECT_THROW(Simulation(block(m, reference, centre), Box{kBox, true}, make_contact_law(m, reference), ss,
+                          Simulation::Restart{0, block(m, reference, centre).position, record}),
+               std::invalid_argument);
 }
 
 // A jkr-dt contact held apart across the periodic boundary: a dimer
