@@ -3,9 +3,13 @@
 // header pair (its parameters, PairState and evaluation:
 // contact/contact_law.hpp) plus its line in DUSTSIM_CONTACT_LAWS and its
 // type in ContactLaw below; the engine's pair path is instantiated for each
-// (engine/part_forces.cpp) and a run picks one once (Simulation).
+// (engine/part_forces.cpp) and a run picks one once (Simulation). Everything
+// else that takes a law by name (the model.contact key, state files) asks
+// the functions below.
+#include <optional>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "contact/contact_model.hpp"
 #include "contact/jkr_dt_model.hpp"
@@ -25,5 +29,12 @@ ContactLaw make_contact_law(const Material& material, const ModelSettings& setti
 
 // The registry name of a law (model.contact, and "contact_law" in the files).
 std::string contact_law_name(const ContactLaw& law);
+
+// Every law's name, in ContactLaw's order.
+std::vector<std::string> contact_law_names();
+
+// Whether the law of that name keeps state per pair (contact/contact_law.hpp);
+// nullopt for a name no law has.
+std::optional<bool> law_keeps_pair_state(const std::string& name);
 
 }  // namespace dustsim

@@ -7,10 +7,12 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <unordered_map>
 #include <unordered_set>
 
+#include "contact/contact_laws.hpp"
 #include "core/error.hpp"
 #include "core/sphere.hpp"
 #include "engine/spatial_order.hpp"
@@ -46,13 +48,18 @@ nlohmann::json state_file_metadata(const Simulation& sim, const Material& mat) {
 ContactList state_contacts(const GrainFile& file, const Box& box, const std::string& path) {
   const nlohmann::json& meta = file.metadata;
   const nlohmann::json law = meta.value("contact_law", nlohmann::json(kRingl2012Law));
-  if (law != kRingl2012Law && law != kJkrSpringsLaw)
-    throw InputError(path, "contact_law " + law.dump(), "must be \"ringl2012\" or \"jkr-dt\"");
+  const std::optional<bool> with_state =
+      law.is_string() ? law_keeps_pair_state(law.get<std::string>()) : std::optional<bool>{};
+  if (!with_state) {
+    std::string known;
+    for (const std::string& name : contact_law_names()) known += (known.empty() ? "\"" : " or \"") + name + "\"";
+    throw InputError(path, "contact_law " + law.dump(), "must be " + known);
+  }
   if (!meta.contains("contacts")) {
-    if (law == kJkrSpringsLaw)
-      throw InputError(path, "contact_law \"jkr-dt\"",
-                       "a jkr-dt state needs its formed contacts (\"contacts\", written with initial.grains and "
-                       "final.grains): the overlaps alone do not tell them");
+    if (*with_state)
+      throw InputError(path, "contact_law " + law.dump(),
+                       "a state of a law with contact history needs its formed contacts (\"contacts\", written "
+                       "with initial.grains and final.grains): the overlaps alone do not tell them");
     return find_contacts(file.particles, box);
   }
   const Particles& p = file.particles;

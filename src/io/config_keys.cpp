@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "core/validate.hpp"
+#include "contact/contact_laws.hpp"
 #include "core/cluster_kind.hpp"
 #include "io/strict_table.hpp"
 
@@ -117,7 +118,7 @@ std::string time_step_help() {
 
 // [model]: the contact law's numerical settings.
 void add_model_keys(std::vector<ConfigKey>& t) {
-  t.push_back(text("model.contact", "", one_of({kRingl2012Law, kJkrSpringsLaw}),
+  t.push_back(text("model.contact", "", one_of(contact_law_names()),
                    "contact law: \"ringl2012\", the reference study's; \"jkr-dt\", JKR adhesion with Dominik & "
                    "Tielens / Wada et al. sliding, rolling and twisting springs (docs/model.md, \"The jkr-dt law\"; "
                    "not yet for compact clusters)",
