@@ -94,10 +94,17 @@ inline Displacements displacements(const State& s, const Vec3& normal, double ra
 }
 
 // Turns a pointer with its grain's spin w [rad/s] over dt [s]: second order
-// in w dt, then normalised.
+// in w dt, then normalised. For a unit pointer n the turned one, n' = n +
+// dt w x n + (dt^2 / 2) w x (w x n), has |n'|^2 = 1 + O((|w| dt)^4) (the
+// second-order terms cancel), so one Newton step of 1/sqrt(x) about x = 1,
+// n' (3 - |n'|^2) / 2, normalises it to round-off without a square root or
+// a division: its relative error (3/8) (|n'|^2 - 1)^2 is 1e-18 at |w| dt =
+// 0.01 (1e8 rad/s at dt = 5e-11 s), and a pointer a step leaves off unit
+// length is brought back the next step (the error squares).
 inline Vec3 turned(const Vec3& pointer, const Vec3& spin, double dt) {
   const Vec3 wn = cross(spin, pointer);
-  return unit(pointer + dt * wn + (0.5 * dt * dt) * cross(spin, wn));
+  const Vec3 n = pointer + dt * wn + (0.5 * dt * dt) * cross(spin, wn);
+  return (0.5 * (3.0 - norm2(n))) * n;
 }
 
 // Advances the history over dt [s]: pointers turned with the grains, the twist

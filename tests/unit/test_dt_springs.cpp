@@ -37,6 +37,37 @@ Vec3 rotated(const Vec3& v, const Vec3& theta) {
 // A unit pointer n moved by c and renormalised.
 Vec3 shifted(const Vec3& n, const Vec3& c) { return (n + c) / norm(n + c); }
 
+// turned(): a pointer turned with its grain's spin is the exact rotation to
+// third order in |w| dt, and stays a unit vector to round-off over many
+// steps without a square root (its renormalisation is one Newton step):
+// 1e5 steps at |w| dt from 1e-6 to 1e-2 leave | |n| - 1 | under 4 ulp, and a
+// pointer put 1e-6 off unit length comes back to it in two steps.
+TEST(DtSprings, TurnedPointersRotateAndStayUnit) {
+  const double dt = 5e-11;
+  const Vec3 axis = unit(Vec3{0.3, -0.5, 0.8});
+  for (const double w_dt : {1e-6, 1e-4, 1e-3, 1e-2}) {
+    const Vec3 spin = (w_dt / dt) * axis;
+    const Vec3 n0 = unit(Vec3{1.0, 0.2, -0.4});
+    const Vec3 one = dominik_tielens::turned(n0, spin, dt);
+    // The second-order step misses the rotation by (|w| dt)^3 / 6 of its length.
+    EXPECT_LT(norm(one - rotated(n0, dt * spin)), 0.2 * w_dt * w_dt * w_dt + 4e-16) << w_dt;
+    Vec3 n = n0;
+    double worst = 0.0;
+    for (int k = 0; k < 100000; ++k) {
+      n = dominik_tielens::turned(n, spin, dt);
+      worst = std::max(worst, std::abs(norm(n) - 1.0));
+    }
+    EXPECT_LT(worst, 4.0 * 2.2e-16) << w_dt;
+    // It turned about the axis only: its component along the spin is kept,
+    // but for the scheme's own error: n' keeps n's axial part and is longer
+    // by (|w| dt)^4 / 8, which its normalisation takes from every part.
+    EXPECT_NEAR(dot(n, axis), dot(n0, axis), 1e5 * std::pow(w_dt, 4) / 8.0 * 1.1 + 1e-10) << w_dt;
+  }
+  const Vec3 off = (1.0 + 1e-6) * unit(Vec3{0.0, 0.6, 0.8});
+  const Vec3 back = dominik_tielens::turned(dominik_tielens::turned(off, Vec3{}, dt), Vec3{}, dt);
+  EXPECT_LT(std::abs(norm(back) - 1.0), 4.0 * 2.2e-16);
+}
+
 // A contact whose pointers have turned away from the formed state: sliding,
 // rolling and twisting springs all loaded, below their critical values.
 dominik_tielens::State loaded_state() {
