@@ -65,6 +65,7 @@ class CompiledDistribution(Distribution):
 
 
 def setup_arguments() -> dict:
+    (ROOT / "build").mkdir(exist_ok=True)  # egg_info writes there before anything is built
     return {
         "version": project_version(),
         "packages": ["dustsim"],
