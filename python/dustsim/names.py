@@ -5,7 +5,7 @@ table's columns and Python's arguments alike. The config's short names (v,
 b, n, phi, t_end, ...) are aliases on the command line and in `set` only.
 
 This module is the one mapping from the names that kept files and earlier
-code used to today's, and the list of the names that are neither a config
+code used to the current ones, and the list of the names that are neither a config
 leaf nor a results.json key (with the reason); the readers and the argument
 handling use it, and tests/python/test_names.py checks the docs and the
 columns against it.

@@ -89,7 +89,7 @@ old = {"schema": "dustsim-outcome-table", "schema_version": 4,
 check("n_a" in old["rows"][0] and "v" in old["rows"][0], "the schema-4 table has the old names")
 check(dustsim.outcome_at(old, "value", speed=5.5, impact_parameter=0.7, grains=8000)
       == dustsim.outcome_at(two, "value", speed=5.5, impact_parameter=0.7, grains=8000),
-      "a schema-4 table gives the same values under today's names")
+      "a schema-4 table gives the same values under schema 5's names")
 with warnings.catch_warnings(record=True) as caught:
     warnings.simplefilter("always")
     got = dustsim.outcome_at(old, "value", v=5.5, b=0.7, n_a=1000)

@@ -403,7 +403,7 @@ def test_read_table():
     cgs = dustsim.read_table(WORK / "table-cgs.csv")
     check(made.returncode == 0 and cgs.attrs["units"]["speed"] == "cm/s"
           and np.allclose(cgs["speed"], 100 * csv_table["speed"]), "read_table(csv): a CGS table's units")
-    # A table of schema 4: the old header, read under today's names.
+    # A table of schema 4: the old header, read under schema 5's names.
     lines = (WORK / "table.csv").read_text().splitlines()
     old_names = {new: old for old, new in dustsim.names.TABLE_COLUMNS_BEFORE_5.items()}
     lines[0] = lines[0].replace("schema_version=5", "schema_version=4")
@@ -412,7 +412,7 @@ def test_read_table():
     v4 = dustsim.read_table(WORK / "table-v4.csv")
     check("v" in lines[2].split(",") and list(v4.columns) == list(csv_table.columns)
           and v4["speed"].equals(csv_table["speed"]) and v4.attrs["schema_version"] == 4,
-          "read_table: a schema-4 CSV table under today's names")
+          "read_table: a schema-4 CSV table under schema 5's names")
     column = list(csv_table["sticking_probability"])
     check(np.allclose(column, [r["sticking_probability"] for r in rows], rtol=1e-9),
           "read_table(csv): the same column as the JSON table")
