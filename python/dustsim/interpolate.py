@@ -115,7 +115,7 @@ def outcome_at(table: Any, column: str, speed: Optional[float] = None, impact_pa
     impact_parameter None: the rows averaged over b. grains, grains_b and
     `partners` (other partner columns and their values) select the partners
     where the table holds several. A table of schema 1 to 4 is read under
-    today's column names (dustsim.names); the old argument names v, b, n_a,
+    schema 5's column names (dustsim.names); the old argument names v, b, n_a,
     n_b still work, with a DeprecationWarning."""
     given = new_arguments("outcome_at", old_names, {"speed": speed, "impact_parameter": impact_parameter,
                                                     "grains": grains, "grains_b": grains_b})

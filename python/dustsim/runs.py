@@ -196,7 +196,7 @@ def load_study(study_dir: PathLike) -> Any:
 
 def read_table(path: PathLike) -> Any:
     """An outcome table written by `dustsim table` (docs/tables.md), under
-    today's column names (a table of schema 1 to 4 has its renamed columns
+    schema 5's column names (a table of schema 1 to 4 has its renamed columns
     renamed, dustsim.names): a JSON table as a dict (its "columns" give each
     column's unit), a CSV table as a DataFrame with attrs["units"] (each
     column's unit in the table's units, SI or CGS as its line 2 says; the
