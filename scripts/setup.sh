@@ -19,6 +19,7 @@ packages=(
   python3-dev pybind11-dev python3-pandas        # the Python module (python/)
   python3-ase                                    # reading dustsim's XYZ and dumps with ASE (tested)
   python3-build python3-installer                # the pyproject.toml route: a wheel built and installed offline (tested)
+  python3-setuptools python3-wheel               # its build backend (pyproject.toml)
   openmpi-bin                                    # mpirun for distributed sweeps (tested)
   liblammps-dev libopenmpi-dev                   # dustsim-lammps, the reference law inside LAMMPS (lammps/)
   time                                           # /usr/bin/time: peak memory in the benchmarks (bench/)
