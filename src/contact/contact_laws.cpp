@@ -2,6 +2,7 @@
 
 #include "contact/contact_law.hpp"
 #include "core/error.hpp"
+#include "core/validate.hpp"
 
 namespace dustsim {
 
@@ -36,9 +37,7 @@ std::optional<ContactLaw> law_named(const std::variant<Laws...>*, const Material
 ContactLaw make_contact_law(const Material& material, const ModelSettings& settings) {
   std::optional<ContactLaw> law = law_named(static_cast<const ContactLaw*>(nullptr), material, settings);
   if (law) return *std::move(law);
-  std::string known;
-  for (const std::string& name : contact_law_names()) known += (known.empty() ? "\"" : ", \"") + name + "\"";
-  throw InputError("model.contact", settings.contact, "must be one of " + known);
+  throw InputError("model.contact", settings.contact, "must be " + quoted_choices(contact_law_names()));
 }
 
 std::string contact_law_name(const ContactLaw& law) {

@@ -23,6 +23,13 @@ static void require_finite(const std::string& key, double v) {
   if (!std::isfinite(v)) throw InputError(key, format_value(v), "must be a finite number");
 }
 
+std::string quoted_choices(const std::vector<std::string>& choices) {
+  std::string s;
+  for (std::size_t c = 0; c < choices.size(); ++c)
+    s += (c == 0 ? "" : c + 1 == choices.size() ? " or " : ", ") + ("\"" + choices[c] + "\"");
+  return s;
+}
+
 void require_positive(const std::string& key, double v, const std::string& unit) {
   require_finite(key, v);
   if (!(v > 0.0)) throw InputError(key, format_value(v), "must be > 0 (" + unit + ")");

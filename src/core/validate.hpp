@@ -2,6 +2,7 @@
 // Range checks that throw InputError with the key, the value and what is allowed.
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace dustsim {
 
@@ -10,6 +11,9 @@ std::string format_value(double v);
 // The number a whole text spells (std::stod's syntax: inf and nan too);
 // nullopt where any of it is not part of one.
 std::optional<double> parse_number(const std::string& text);
+
+// The allowed values as an error message writes them: "a", "b" or "c".
+std::string quoted_choices(const std::vector<std::string>& choices);
 
 void require_positive(const std::string& key, double v, const std::string& unit);
 void require_non_negative(const std::string& key, double v, const std::string& unit);

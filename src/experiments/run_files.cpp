@@ -15,6 +15,7 @@
 #include "contact/contact_laws.hpp"
 #include "core/error.hpp"
 #include "core/sphere.hpp"
+#include "core/validate.hpp"
 #include "engine/spatial_order.hpp"
 #include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
@@ -50,11 +51,7 @@ ContactList state_contacts(const GrainFile& file, const Box& box, const std::str
   const nlohmann::json law = meta.value("contact_law", nlohmann::json(kRingl2012Law));
   const std::optional<bool> with_state =
       law.is_string() ? law_keeps_pair_state(law.get<std::string>()) : std::optional<bool>{};
-  if (!with_state) {
-    std::string known;
-    for (const std::string& name : contact_law_names()) known += (known.empty() ? "\"" : " or \"") + name + "\"";
-    throw InputError(path, "contact_law " + law.dump(), "must be " + known);
-  }
+  if (!with_state) throw InputError(path, "contact_law " + law.dump(), "must be " + quoted_choices(contact_law_names()));
   if (!meta.contains("contacts")) {
     if (*with_state)
       throw InputError(path, "contact_law " + law.dump(),

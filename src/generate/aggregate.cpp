@@ -13,13 +13,10 @@
 namespace dustsim {
 
 ClusterKind parse_cluster_kind(const std::string& name) {
-  std::string valid;
-  for (std::size_t k = 0; k < kClusterKindNames.size(); ++k) {
+  for (std::size_t k = 0; k < kClusterKindNames.size(); ++k)
     if (name == kClusterKindNames[k]) return static_cast<ClusterKind>(k);
-    valid += std::string(k == 0 ? "" : k + 1 == kClusterKindNames.size() ? " or " : ", ") + "\"" +
-             std::string(kClusterKindNames[k]) + "\"";
-  }
-  throw InputError("collision.cluster_kind", "\"" + name + "\"", "must be " + valid);
+  throw InputError("collision.cluster_kind", "\"" + name + "\"",
+                   "must be " + quoted_choices({kClusterKindNames.begin(), kClusterKindNames.end()}));
 }
 
 namespace {

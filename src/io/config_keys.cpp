@@ -373,10 +373,7 @@ std::string ConfigKey::allowed() const {
       return "must be true or false";
     case KeyKind::text: {
       if (limits.choices.empty()) return "any text";
-      std::string s = "must be ";
-      for (std::size_t c = 0; c < limits.choices.size(); ++c)
-        s += (c == 0 ? "" : c + 1 == limits.choices.size() ? " or " : ", ") + ("\"" + limits.choices[c] + "\"");
-      return s;
+      return "must be " + quoted_choices(limits.choices);
     }
     default:
       break;

@@ -218,50 +218,48 @@ def test_gil_released():
           f"the GIL is released while the engine runs ({len(during)} ticks in {elapsed:.2f} s)")
 
 
-def test_grow_interrupt():
-    """Ctrl-C during grow(): KeyboardInterrupt within a second or two, and
-    Python's own SIGINT handler back afterwards."""
-    code = ("import signal, dustsim\n"
-            "before = signal.getsignal(signal.SIGINT)\n"
-            "print('growing', flush=True)\n"
-            "try:\n"
-            "    dustsim.grow(grains=3000000)\n"
-            "except KeyboardInterrupt as e:\n"
-            "    print('interrupted:', e, signal.getsignal(signal.SIGINT) is before, flush=True)\n")
-    child = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    # Once the import is done (on a loaded machine it can take seconds, and a
-    # signal then interrupts the import instead), a second into the growth.
-    child.stdout.readline()
-    time.sleep(1.0)
-    child.send_signal(signal.SIGINT)
-    sent = time.monotonic()
-    out, err = child.communicate(timeout=60)
-    took = time.monotonic() - sent
-    check(child.returncode == 0 and "interrupted: interrupted by signal 2 while growing a cluster True" in out
-          and took < 5.0, f"grow() stops on Ctrl-C in {took:.1f} s with KeyboardInterrupt ({out!r} {err[-200:]!r})")
-
-
-def test_collide_growth_interrupt():
-    """Ctrl-C while collide() grows its clusters, before the first step:
-    KeyboardInterrupt within a few seconds, nothing left in the temporary
-    run folder, Python's own SIGINT handler back afterwards."""
+def interrupted_growth(call):
+    """Runs `call` (Python code that grows clusters) in a child Python and
+    sends SIGINT a second into the growth, once the import is done (on a
+    loaded machine it can take seconds, and a signal then interrupts the
+    import instead). The child prints whether it got KeyboardInterrupt, with
+    Python's own SIGINT handler back, and what its run folder `out` holds.
+    Returns its exit status, output, error output and the seconds from the
+    signal to its end."""
     code = ("import os, signal, tempfile, dustsim\n"
             "before = signal.getsignal(signal.SIGINT)\n"
             "out = os.path.join(tempfile.mkdtemp(), 'run')\n"
             "print('growing', flush=True)\n"
             "try:\n"
-            "    dustsim.collide({'collision': {'grains': 3000000, 'boundary': 'open'}}, out=out)\n"
+            f"    {call}\n"
             "except KeyboardInterrupt as e:\n"
-            "    print('interrupted:', e, signal.getsignal(signal.SIGINT) is before, flush=True)\n")
+            "    print('interrupted:', e, signal.getsignal(signal.SIGINT) is before, flush=True)\n"
+            "    print('left:', os.listdir(out) if os.path.exists(out) else [], flush=True)\n")
     child = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     child.stdout.readline()
     time.sleep(1.0)
     child.send_signal(signal.SIGINT)
     sent = time.monotonic()
     out, err = child.communicate(timeout=60)
-    took = time.monotonic() - sent
-    check(child.returncode == 0 and "interrupted: interrupted by signal 2 while growing a cluster True" in out
-          and took < 5.0,
+    return child.returncode, out, err, time.monotonic() - sent
+
+
+def test_grow_interrupt():
+    """Ctrl-C during grow(): KeyboardInterrupt within a second or two, and
+    Python's own SIGINT handler back afterwards."""
+    status, out, err, took = interrupted_growth("dustsim.grow(grains=3000000)")
+    check(status == 0 and "interrupted: interrupted by signal 2 while growing a cluster True" in out
+          and took < 5.0, f"grow() stops on Ctrl-C in {took:.1f} s with KeyboardInterrupt ({out!r} {err[-200:]!r})")
+
+
+def test_collide_growth_interrupt():
+    """Ctrl-C while collide() grows its clusters, before the first step:
+    KeyboardInterrupt within a few seconds, nothing left in the run folder,
+    Python's own SIGINT handler back afterwards."""
+    status, out, err, took = interrupted_growth(
+        "dustsim.collide({'collision': {'grains': 3000000, 'boundary': 'open'}}, out=out)")
+    check(status == 0 and "interrupted: interrupted by signal 2 while growing a cluster True" in out
+          and "left: []" in out and took < 5.0,
           f"collide() stops on Ctrl-C during growth in {took:.1f} s with KeyboardInterrupt ({out!r} {err[-200:]!r})")
 
 
