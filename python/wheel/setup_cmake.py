@@ -11,7 +11,6 @@ import os
 import shutil
 import subprocess
 import sys
-import sysconfig
 from pathlib import Path
 
 from setuptools import Distribution
@@ -29,12 +28,17 @@ def project_version() -> str:
     raise RuntimeError("CMakeLists.txt: no `project(dustsim VERSION X.Y.Z ...)` line")
 
 
-def python_dir() -> str:
-    """The package's folder under a prefix, as python/CMakeLists.txt sets it."""
-    return f"lib/python{sys.version_info.major}.{sys.version_info.minor}/dist-packages"
+def cached(build: Path, name: str) -> str:
+    """A variable of the build folder's CMake cache."""
+    for line in (build / "CMakeCache.txt").read_text().splitlines():
+        if line.startswith(name + ":"):
+            return line.split("=", 1)[1]
+    raise RuntimeError(f"{build}/CMakeCache.txt: no {name} (the Python module is not built there)")
 
 
-def cmake_stage() -> None:
+def cmake_stage() -> Path:
+    """Builds and installs into STAGING; returns the package's folder there
+    (the build's DUSTSIM_PYTHON_INSTALL_DIR, python/CMakeLists.txt)."""
     build = Path(os.environ.get("DUSTSIM_CMAKE_BUILD_DIR") or ROOT / "build" / "wheel")
     if not (build / "CMakeCache.txt").exists():
         subprocess.run(["cmake", "-S", str(ROOT), "-B", str(build), "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
@@ -42,19 +46,21 @@ def cmake_stage() -> None:
     subprocess.run(["cmake", "--build", str(build), "--target", "dustsim", "_dustsim"], check=True)
     shutil.rmtree(STAGING, ignore_errors=True)
     subprocess.run(["cmake", "--install", str(build), "--prefix", str(STAGING)], check=True, stdout=subprocess.DEVNULL)
-    if not (STAGING / python_dir() / "dustsim" / "__init__.py").exists():
-        raise RuntimeError(f"cmake --install put no package at {STAGING / python_dir()} (built for another Python?)")
+    package = STAGING / cached(build, "DUSTSIM_PYTHON_INSTALL_DIR") / "dustsim"
+    if not (package / "__init__.py").exists():
+        raise RuntimeError(f"cmake --install put no package at {package}")
+    return package
 
 
 class BuildWithCMake(build_py):
     """build_py that takes the package from CMake's staging install."""
 
     def run(self):
-        cmake_stage()
+        package = cmake_stage()
         target = Path(self.build_lib) / "dustsim"
         shutil.rmtree(target, ignore_errors=True)
         # The staged package; its dist-info is the wheel's own to write.
-        shutil.copytree(STAGING / python_dir() / "dustsim", target)
+        shutil.copytree(package, target)
 
 
 class CompiledDistribution(Distribution):
